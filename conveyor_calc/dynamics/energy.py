@@ -4,6 +4,7 @@ Balance (belt only; the take-up carriage and drive rotors outside the belt are r
 through the work they do on the belt):
 
 .. math::  [K + U]_0^t = W_{ext} + W_{prescribed} + W_{take-up} + W_{drag} + W_{damping}
+           + W_{material}
 
 * ``K`` kinetic energy [J].  With leapfrog velocities at half steps the integrator uses
   ``K_n = 1/2 sum m_i v_i^{n-1/2} v_i^{n+1/2}``, which together with ``U`` is *exactly*
@@ -15,6 +16,9 @@ through the work they do on the belt):
   ``(v^{n-1/2} + v^{n+1/2}) / 2``: external (constant, ``f_ext``, drives), prescribed-velocity
   reactions, take-up, drag (Coulomb, brakes, viscous; <= 0) and Kelvin-Voigt damping (<= 0).
   Dissipation = ``-(W_drag + W_damping) >= 0``.
+* ``W_material`` [J]: the kinetic energy ``1/2 dm v^2`` of material that a controller put on
+  (or took off) a node, and the strain energy change of an element given the sag law of the
+  weight it now carries at its present strain (material on the move).
 """
 
 from __future__ import annotations
@@ -67,6 +71,10 @@ class EnergyLedger:
     work_damping: np.ndarray
     work_takeup: np.ndarray
     work_prescribed: np.ndarray
+    #: kinetic and strain energy brought onto the belt by material on the move (a node's mass
+    #: or an element's sag law changed at a control step, ``ControlState.mass_update`` /
+    #: ``table_update``) [J]; ``None``: none
+    work_material: np.ndarray | None = None
 
     @property
     def mechanical(self):
@@ -75,8 +83,10 @@ class EnergyLedger:
 
     @property
     def work_in(self):
-        """Work done on the belt by external, prescribed and take-up forces [J]."""
-        return self.work_external + self.work_prescribed + self.work_takeup
+        """Work done on the belt by external, prescribed and take-up forces, and the energy the
+        material on the move brought [J]."""
+        w = self.work_external + self.work_prescribed + self.work_takeup
+        return w if self.work_material is None else w + self.work_material
 
     @property
     def dissipated(self):
@@ -92,7 +102,8 @@ class EnergyLedger:
         """Reference energy for relative errors [J]: the largest of the absolute works, the
         dissipation, the kinetic energy and the swing of the strain energy over the run."""
         cands = [np.max(np.abs(a)) for a in (self.work_external, self.work_prescribed,
-                                              self.work_takeup, self.dissipated, self.kinetic)]
+                                              self.work_takeup, self.dissipated, self.kinetic)
+                 + ((self.work_material,) if self.work_material is not None else ())]
         cands.append(np.max(self.strain) - np.min(self.strain))
         return max(max(cands), 1e-300)
 

@@ -314,6 +314,9 @@ class ChainModel:
     breakaway : stick capacity of the Coulomb drag at rest / its sliding value [-] (a node at
         rest breaks away only when the force exceeds ``breakaway x coulomb``, then slides
         against ``coulomb``); a controller may set it per node (``ControlState.coulomb_rest``)
+    mass_min : (N,) least mass each node may be given during the run by a controller
+        (``ControlState.mass_update``: material that leaves the belt) [kg]; the stable time
+        step is computed with it (default: ``mass``, the masses do not change)
     """
 
     mass: np.ndarray
@@ -335,6 +338,7 @@ class ChainModel:
     one_way: Sequence[int] = ()
     breakaway: float = 1.0
     slip_drives: Sequence[SlipDrive] = ()
+    mass_min: object = None
 
     def __post_init__(self):
         self.mass = np.ascontiguousarray(np.asarray(self.mass, dtype=float))
@@ -385,6 +389,9 @@ class ChainModel:
         for sd in self.slip_drives:
             if not 0 < sd.node < N - 1 or not 0 < sd.rotor_mass < self.mass[sd.node] or sd.friction_ratio < 0:
                 raise ValueError(f"bad slip drive {sd}: an inner node, 0 < rotor_mass < node mass, ratio >= 0")
+        self.mass_min = self.mass.copy() if self.mass_min is None else _per(self.mass_min, N, "mass_min")
+        if np.any(self.mass_min <= 0) or np.any(self.mass_min > self.mass * (1 + 1e-12)):
+            raise ValueError("mass_min must be positive and not above mass")
 
     @property
     def n_nodes(self) -> int:
@@ -405,6 +412,14 @@ class ControlState:
     ``False``; ``takeup_force``: ``None`` (use the history) or a force [N].
     ``coulomb_rest`` [N] (writable): the drag that holds a node at rest (breakaway); values
     below ``coulomb`` count as ``coulomb``.
+
+    Material on the move (taken over after the call, then reset to ``None``):
+    ``mass_update = (nodes, masses [kg])`` gives nodes new masses (not below
+    ``ChainModel.mass_min``, not a slip drive's node; the velocity is kept: material that
+    arrives moves with the belt); ``table_update = (elements, table indices)`` gives elements
+    another tension table (the sag law of the weight they now carry; the strain is kept).
+    The kinetic and strain energy either brings goes to ``EnergyLedger.work_material``.
+    ``mass`` and ``table_index`` are read-only views of the current values.
     """
 
     t: float
@@ -418,6 +433,10 @@ class ControlState:
     takeup_force: float | None = None
     coulomb_rest: np.ndarray | None = None
     rotor_v: np.ndarray | None = None  # per slip drive: the pulley's surface speed [m/s]
+    mass: np.ndarray | None = None
+    table_index: np.ndarray | None = None
+    mass_update: tuple | None = None
+    table_update: tuple | None = None
 
 
 @dataclass
@@ -438,6 +457,8 @@ class SimulationResult:
     ``takeup_state_final`` (u, u', T_tu) (pass as ``takeup_state0`` to continue).
     ``slip`` (n_out, n_slip_drives): relative travel of the pulley surface against the belt
     [m] (positive: the pulley ran ahead); ``rotor_v`` (n_out, n_slip_drives) pulley surface speed.
+    ``mass_final``, ``table_index_final``: node masses and element tables at the end (a
+    controller may change them: material on the move).
     """
 
     t: np.ndarray
@@ -465,6 +486,8 @@ class SimulationResult:
     cpu_time: float = math.nan
     slip: np.ndarray | None = None
     rotor_v: np.ndarray | None = None
+    mass_final: np.ndarray | None = None         # (N,) node masses at the end [kg]
+    table_index_final: np.ndarray | None = None  # (M,) element tables at the end
 
     @property
     def ns_per_element_step(self) -> float:
@@ -498,9 +521,10 @@ def critical_time_step(model: ChainModel) -> float:
     k_i/sqrt(m_i m_{i+1}) ]`` (Gershgorin on ``M^-1/2 K M^-1/2``) with element stiffness
     ``k_j = max dT/deps / h_j`` (steepest slope of the element's table, ``~EA``).  For a
     uniform chain this is exact: ``dt_crit = h / c``, ``c = sqrt(EA / m')`` (physics.md §5).
-    Prescribed nodes do not move and drop out of the bound.
+    Prescribed nodes do not move and drop out of the bound; ``m_i`` is the least mass the node
+    may reach in the run (``ChainModel.mass_min``).
     """
-    m = model.mass
+    m = model.mass_min
     N, M = model.n_nodes, model.n_elements
     kmax = np.array([_table_kmax(t) for t in model.tables])
     k = kmax[model.table_index] / model.length
@@ -646,7 +670,7 @@ _NIP = 13
 _F_DT, _F_T0, _F_VREG, _F_TUMASS, _F_TUVMAX, _F_TUFOVR, _F_TUFOVR_ON, _F_TUFRIC, _F_UMIN, _F_UMAX = range(10)
 _NFP = 10
 # energy accumulators / record columns
-_E_KIN, _E_STRAIN, _E_EXT, _E_DRAG, _E_DAMP, _E_TU, _E_PRES = range(7)
+_E_KIN, _E_STRAIN, _E_EXT, _E_DRAG, _E_DAMP, _E_TU, _E_PRES, _E_MAT = range(8)
 _NE = 8
 # slip drive columns: rotor mass, belt-side mass, e^(mu theta) - 1, motor force, viscous
 # coefficient, rotor speed, slip direction, slip travel, rotor speed before the step,
@@ -1343,6 +1367,25 @@ def _initial_segments(packed, table_index, strain):
     return np.minimum(sg, tlast[table_index])
 
 
+@nb.njit(cache=True)
+def _packed_energy(sp, so, tfirst, tlast, Uf, Tf, dTf, tid, eps, h):
+    """``sum_j h_j U_j(eps_j)`` [J] of elements with tables ``tid`` at strains ``eps`` from the
+    packed tables (the kernel's own formula, so the ledger sees what the kernel computes)."""
+    U = 0.0
+    for k in range(eps.shape[0]):
+        g = tfirst[tid[k]]
+        gl = tlast[tid[k]]
+        e = eps[k]
+        while g < gl and e >= sp[g, _S_HI]:
+            g += 1
+        s = min(max((e - sp[g, _S_LO]) * sp[g, _S_INV], 0.0), (sp[g, _S_HI] - sp[g, _S_LO]) * sp[g, _S_INV] * _SF_MAX)
+        il = int(s)
+        jl = int(so[g]) + il
+        fl = s - il
+        U += h[k] * (Uf[jl] + sp[g, _S_DE] * fl * (Tf[jl] + 0.5 * fl * dTf[jl]))
+    return U
+
+
 def simulate(model: ChainModel, t_end: float, *, dt: float | None = None, cfl: float | None = None,
              x0=None, v0=None, t0: float = 0.0, takeup_state0=None,
              record_nodes=None, record_elements=None,
@@ -1379,7 +1422,8 @@ def simulate(model: ChainModel, t_end: float, *, dt: float | None = None, cfl: f
     t_cpu = time.thread_time()
     N, M = model.n_nodes, model.n_elements
     dt_crit = critical_time_step(model)
-    m = model.mass.copy()  # a slipping drive pulley changes its node's mass during the run
+    m = model.mass.copy()  # a slipping drive pulley, or material on the move, changes node masses
+    m_least = model.mass_min
     limits = [dt_crit]
     expl = model.viscous + (model.coulomb / model.v_reg if model.v_reg else 0.0)
     if model.v_reg:
@@ -1388,7 +1432,7 @@ def simulate(model: ChainModel, t_end: float, *, dt: float | None = None, cfl: f
                 expl = expl.copy()
                 expl[a.node] += float(np.max(a.signal()[1])) / model.v_reg
     with np.errstate(divide="ignore"):
-        limits.append(float(np.min(np.where(expl > 0, 2.0 * m / np.where(expl > 0, expl, 1), np.inf))))
+        limits.append(float(np.min(np.where(expl > 0, 2.0 * m_least / np.where(expl > 0, expl, 1), np.inf))))
     dt_stable = min(limits)
     if dt is None:
         if cfl is None:
@@ -1536,10 +1580,48 @@ def simulate(model: ChainModel, t_end: float, *, dt: float | None = None, cfl: f
     vlow[np.asarray(list(model.one_way), dtype=np.int64)] = 0.0
     coulomb_rest = coulomb * model.breakaway
     fbrk = dtm * np.maximum(coulomb_rest - coulomb, 0.0)  # extra capacity at rest
-    args_static = (m, dtm, inv_h, h, model.strain0, model.table_index, cd) + tabs + \
+    tid = model.table_index.copy()  # a controller may change an element's table (table_update)
+    args_static = (m, dtm, inv_h, h, model.strain0, tid, cd) + tabs + \
         (sg, sA, sB, smx, sbase, np.zeros(M))  # (last: scratch for segment positions)
     ctl = ControlState(t0, x, v, Te[1:M + 1], f_ext, coulomb, viscous, coulomb_rest=coulomb_rest,
-                       rotor_v=dr_f[:, _DR_W] if sds else None)
+                       rotor_v=dr_f[:, _DR_W] if sds else None, mass=m[:], table_index=tid[:])
+    ctl.mass.flags.writeable = False
+    ctl.table_index.flags.writeable = False
+    slip_nodes = set(int(i) for i in dr_node)
+
+    def take_material(n):
+        """Apply a controller's mass and table updates (see :class:`ControlState`)."""
+        credit = energy and n > 0  # before the first step the ledger starts from the new state
+        if ctl.mass_update is not None:
+            nodes, new = ctl.mass_update
+            ctl.mass_update = None
+            nodes = np.asarray(nodes, dtype=np.int64)
+            new = np.asarray(new, dtype=float)
+            if nodes.shape != new.shape or np.any(new < model.mass_min[nodes] * (1 - 1e-12)):
+                raise ValueError("mass_update: one mass per node, none below ChainModel.mass_min")
+            if slip_nodes & set(nodes.tolist()):
+                raise ValueError("mass_update: a slip drive's node keeps its mass")
+            if credit:
+                eacc[_E_MAT] += 0.5 * float(np.sum((new - m[nodes]) * v[nodes] ** 2))
+            m[nodes] = new
+            dtm[nodes] = dt / new
+            refactor[0] = 1  # (M + dt C) changed
+        if ctl.table_update is not None:
+            els, new = ctl.table_update
+            ctl.table_update = None
+            els = np.asarray(els, dtype=np.int64)
+            new = np.asarray(new, dtype=np.int64)
+            if els.shape != new.shape or (new.size and (new.min() < 0 or new.max() >= len(model.tables))):
+                raise ValueError("table_update: one table index per element, within the model's tables")
+            if credit and els.size:
+                q = (els + 1) % N
+                eps = np.ascontiguousarray(model.strain0[els] + (x[q] - x[els]) * inv_h[els])
+                he = np.ascontiguousarray(h[els])
+                sp_, so_, tf_, tl_, Tf_, dTf_, Uf_ = tabs
+                eacc[_E_MAT] += (_packed_energy(sp_, so_, tf_, tl_, Uf_, Tf_, dTf_, new, eps, he)
+                                 - _packed_energy(sp_, so_, tf_, tl_, Uf_, Tf_, dTf_, tid[els], eps, he))
+            tid[els] = new
+            sA[els] = -np.inf  # the kernel re-locates the element in its new table
 
     def run(n_a, n_b, final):
         _kernel(n_a, n_b, final, ip, fp, x, v, *args_static,
@@ -1567,6 +1649,8 @@ def simulate(model: ChainModel, t_end: float, *, dt: float | None = None, cfl: f
         if controller is not None and n % ctrl_every == 0:
             ctl.t = t0 + n * dt
             controller(ctl.t, ctl)
+            if ctl.mass_update is not None or ctl.table_update is not None:
+                take_material(n)
             # the drive force of a slip drive acts on its pulley (the kernel applies it)
             if _apply_control(f_const, f_ext, coulomb, ctl.coulomb_rest, viscous, dtm,
                               fbase, fs, fclbase, fcl, fbrk, dr_node, dr_f):
@@ -1604,7 +1688,7 @@ def simulate(model: ChainModel, t_end: float, *, dt: float | None = None, cfl: f
         ledger = EnergyLedger(t=out_t[valid], kinetic=E[:, _E_KIN], strain=E[:, _E_STRAIN],
                               work_external=E[:, _E_EXT], work_drag=E[:, _E_DRAG],
                               work_damping=E[:, _E_DAMP], work_takeup=E[:, _E_TU],
-                              work_prescribed=E[:, _E_PRES])
+                              work_prescribed=E[:, _E_PRES], work_material=E[:, _E_MAT])
     return SimulationResult(
         t=out_t[valid], x=out_x[valid], v=out_v[valid], tension=out_T[valid],
         takeup=out_tu[valid], reaction=out_R[valid], record_nodes=rec_nodes,
@@ -1613,4 +1697,5 @@ def simulate(model: ChainModel, t_end: float, *, dt: float | None = None, cfl: f
         v_max=vmax, v_min=vmin, energy=ledger, x_final=x, v_final=v,
         takeup_state_final=tu_state.copy(), dt=dt, n_steps=n_total,
         wall_time=time.perf_counter() - t_wall, cpu_time=time.thread_time() - t_cpu,
-        slip=out_dr[valid][:, :len(sds)], rotor_v=out_dr[valid][:, len(sds):])
+        slip=out_dr[valid][:, :len(sds)], rotor_v=out_dr[valid][:, len(sds):],
+        mass_final=m.copy(), table_index_final=tid.copy())

@@ -100,6 +100,13 @@ class Mesh:
     #: per node: material lumped at it [kg] and the sine of the belt's slope there [-]
     material_kg: np.ndarray | None = None
     node_sin_slope: np.ndarray | None = None
+    #: material on the move: per element its set of sag-law tables (-1: the element's table
+    #: does not depend on the material: return strand, pulleys), per set the table index of
+    #: each load level, and the levels as fractions of the design's material load per metre
+    level_set: np.ndarray | None = None  # (M,)
+    level_tables: np.ndarray | None = None  # (n_sets, n_levels)
+    level_fraction: np.ndarray | None = None  # (n_levels,)
+    material_load_kg_m: float = 0.0
 
     @property
     def n_nodes(self) -> int:
@@ -110,7 +117,13 @@ class Mesh:
         return self.length_m.size
 
 
-@lru_cache(maxsize=64)
+#: load levels of the carry strand's sag law for material on the move (fractions 0 to 1 of
+#: the design's load per metre): 21 keep the step of an element's tension at fixed strain,
+#: when its material crosses a level, below 5 % of the loaded-to-empty difference
+MATERIAL_LEVELS = 21
+
+
+@lru_cache(maxsize=512)
 def tension_table(pitch_m: float, weight_N_m: float, EA_N: float, T_max_N: float, EI_Nm2: float = 0.0) -> TensionTable:
     """The tabulated sag law of an element (built once per distinct pitch, weight, EA and EI:
     each table inverts the law at hundreds of tensions). ``EI_Nm2`` is the belt's bending
@@ -167,6 +180,7 @@ def build_mesh(design: Design, loop: Loop, case: CaseResult, element_length_m: f
     lengths, t_index, t_static, flex_coef, floors = [], [], [], [], []
     gravity, drag_fixed = [0.0], [0.0]
     drag_speed, drag_cls, mpm, mat, slope = [0.0], [3], [qB], [0.0], [0.0]
+    level_key: list[tuple | None] = []  # per element: (pitch, cos) of a carry idler span
     main_part = case.segment_main_N
     loop_to_mesh: dict[int, int] = {tu_seg.end: 0}
     first = nodes[tu_seg.end]
@@ -199,6 +213,7 @@ def build_mesh(design: Design, loop: Loop, case: CaseResult, element_length_m: f
                     tables.append(TensionTable.linear(EA, T_max=T_max_table))
                 lengths.append(PULLEY_GAP_M)
                 t_index.append(linear_index)
+                level_key.append(None)
                 t_static.append(T_static[s.start])
                 flex_coef.append(0.0)
                 floors.append(0.0)
@@ -243,6 +258,7 @@ def build_mesh(design: Design, loop: Loop, case: CaseResult, element_length_m: f
             T_mid = t0 + (t1 - t0) * frac
             lengths.append(h)
             t_index.append(k_tab)
+            level_key.append((s.idlers.spacing_m, cosd) if s.strand == CARRY and qG > 0 else None)
             t_static.append(T_mid)
             flex_coef.append(flex_per_m * h * max(T_mid, floor))
             floors.append(floor)
@@ -333,6 +349,21 @@ def build_mesh(design: Design, loop: Loop, case: CaseResult, element_length_m: f
     drag_fixed_a = np.maximum(np.array(drag_fixed), 0.0)
 
     stations = station_nodes(design, loop, loop_to_mesh, chain_c, chain_z, strand)
+    # the carry strand's sag law at every load level, for the material on the move: the
+    # levels' weights on each distinct (pitch, slope) of the carry idlers (level 0 and the
+    # last are the empty and loaded tables of the load case)
+    fractions = np.linspace(0.0, 1.0, MATERIAL_LEVELS)
+    sets: dict[tuple, int] = {}
+    set_of = np.full(len(lengths), -1, dtype=np.int64)
+    rows: list[list[int]] = []
+    for j, key in enumerate(level_key):
+        if key is None:
+            continue
+        if key not in sets:
+            sets[key] = len(rows)
+            pitch, cosd = key
+            rows.append([get_table(pitch, (qB + f * qG) * G * cosd, EA, T_max_table) for f in fractions])
+        set_of[j] = sets[key]
     m_carry = qB + qG + design.carry_idlers.rotating_mass_per_m_kg_m * IDLER_REDUCED_MASS_FACTOR
     m_return = qB + design.return_idlers.rotating_mass_per_m_kg_m * IDLER_REDUCED_MASS_FACTOR
     return Mesh(
@@ -345,6 +376,8 @@ def build_mesh(design: Design, loop: Loop, case: CaseResult, element_length_m: f
         takeup_force_N=case.takeup_force_N, speed_m_s=belt.speed_m_s, load_case=case.load_case, method=case.method,
         drag_speed_N=np.minimum(np.array(drag_speed), drag_fixed_a), drag_class=np.array(drag_cls),
         mass_per_m_kg_m=np.array(mpm), material_kg=np.array(mat), node_sin_slope=np.array(slope),
+        level_set=set_of, level_tables=np.array(rows, dtype=np.int64).reshape(len(rows), fractions.size),
+        level_fraction=fractions, material_load_kg_m=float(qG),
     )
 
 

@@ -80,6 +80,10 @@ __all__ = [
 G = 9.81  #: standard gravity used by the project [m/s^2] (physics.md)
 
 MAX_SEGMENTS = 8  #: segments per :class:`TensionTable` (the kernel scans them)
+#: tensions at which :meth:`TensionTable.from_law` evaluates the forward law to invert it
+#: (geometric, ``T_a`` to ``T_max``): 8000 keep the table within 1e-6 of the exact law for
+#: weights of 0.6-5.7 kN/m on 1.5 m pitches, EI of 0 to 5000 N m2 (tests check 1e-5)
+TENSION_GRID_POINTS = 8000
 _BL_WIDTH = 12.0  # boundary-layer panel width in units of 1/k (exp(-12) ~ 6e-6 outside)
 _SERIES_KB = 0.5  # below k*b use the power series of the beam-string slope
 
@@ -556,11 +560,20 @@ class TensionTable:
     # -- construction -------------------------------------------------------------------------
     @classmethod
     def from_law(cls, law: SagLaw, n: int = 512, max_sag_ratio: float = 0.25,
-                 T_max: float | None = None, tol: float = 1e-6) -> "TensionTable":
+                 T_max: float | None = None, tol: float = 1e-6, exact_inverse: bool = False) -> "TensionTable":
         """Tabulate ``law`` from ``T_a = w a / (8 max_sag_ratio)`` to ``T_max`` [N].
 
         ``n`` is the starting node count per segment (refined until the estimated relative
         interpolation error is below ``tol``; at most 65536 nodes per segment).
+
+        The node tensions come from the forward law evaluated once on a dense geometric grid
+        of tensions (``TENSION_GRID_POINTS`` from ``T_a`` to ``T_max``) and inverted by linear
+        interpolation: the forward law is closed form (catenary) or a 10-point quadrature, so
+        a table costs 15-100 ms; ``exact_inverse=True`` inverts at every node with
+        :meth:`SagLaw.tension` (Newton, 0.2-0.4 s a table, the same table to 1e-7). The error
+        estimate uses the exact forward law either way, so the table meets ``tol``. The speed
+        is what lets the dynamics tabulate the sag law of the material on the belt at many
+        load levels (:mod:`~conveyor_calc.dynamics.material`).
         """
         if T_max is None:
             T_max = 0.02 * law.EA
@@ -573,6 +586,14 @@ class TensionTable:
         T_a = w * a / (8.0 * max_sag_ratio)
         if not T_max > T_a:
             raise ValueError("T_max must exceed the low-tension cut w a / (8 max_sag_ratio)")
+        if exact_inverse:
+            inverse = law.tension
+        else:
+            Tn = np.geomspace(T_a * (1 - 1e-9), T_max * (1 + 1e-9), TENSION_GRID_POINTS)
+            en = np.maximum.accumulate(np.real(law.strain(Tn)))
+
+            def inverse(e):
+                return np.interp(e, en, Tn)
         T_k = ((w * a) ** 2 * law.EA / 12.0) ** (1.0 / 3.0)
         # sag-dominated range: geometric cuts (ratio <= 6) so the strain spans of one segment
         # stay comparable (there T ~ (-eps)^(-1/2)); then the knee; then the near-linear range
@@ -587,7 +608,7 @@ class TensionTable:
             m = n
             for _ in range(4):
                 g = np.linspace(e_lo, e_hi, m)
-                Tg = law.tension(g)
+                Tg = inverse(g)
                 Tg[0], Tg[-1] = T_lo, T_hi
                 Tg = np.maximum.accumulate(Tg)
                 # interpolation error estimate at interval midpoints via the forward law

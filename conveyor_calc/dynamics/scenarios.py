@@ -67,7 +67,7 @@ from ..static.tension import pulley_mass_kg
 from .drives import fluid_coupling_torque_ratio, motor_torque_ratio, speed_reference, synchronous_speed_rpm
 from .integrator import (Actuator, ChainModel, ControlState, SimulationResult, SlipDrive, TakeUp,
                          eta_from_loss_factor, simulate)
-from .material import MaterialTracker
+from .material import LoadLevels, MaterialTracker
 from .mesh import Mesh, build_mesh
 
 CONTROL_INTERVAL_S = 0.02  # drives under control (VFD speed loop, DOL curve)
@@ -508,9 +508,15 @@ class DriveController:
             is_drive = np.isin(tr.idx, self._drive_nodes)
             self._free_idx, self._free_sel = tr.idx[~is_drive], ~is_drive
             self._drv_idx, self._drv_sel = tr.idx[is_drive], is_drive
+            self._levels = LoadLevels(self.m, tr)
+            # a drive node keeps its mass (the slip model splits it into belt and rotor)
+            self._mass_base = self.m.mass_kg[self._free_idx] - tr.m0[self._free_sel]
         if moved:
             self._df = tr.gravity_change_N()
             self._dspeed_eff[tr.idx] = self._dspeed[tr.idx] * tr.drag_factor()
+            # the belt's inertia and sag law follow the material (module doc of .material)
+            st.mass_update = (self._free_idx, self._mass_base + tr.m[self._free_sel])
+            st.table_update = self._levels.update(tr)
         st.f_ext[self._free_idx] = self._df[self._free_sel]
         if self._drv_idx.size:
             st.f_ext[self._drv_idx] += self._df[self._drv_sel]
@@ -695,7 +701,12 @@ def dominant_frequency_Hz(mesh: Mesh, strain: np.ndarray) -> float:
 def _model(design: Design, mesh: Mesh, strain0: np.ndarray, takeup: TakeUp, brakes: list[Actuator],
            eta: float) -> ChainModel:
     one_way = [dp.node for dp in mesh.drives if any(dr.holdback for dr in dp.drives)]
-    return ChainModel(mass=mesh.mass_kg, length=mesh.length_m, tables=mesh.tables, table_index=mesh.table_index,
+    # material on the move may empty any carry node but a drive's (DriveController._move_material)
+    drive_nodes = [dp.node for dp in mesh.drives]
+    emptied = np.asarray(mesh.material_kg, dtype=float).copy() if mesh.material_kg is not None \
+        else np.zeros(mesh.n_nodes)
+    emptied[drive_nodes] = 0.0
+    return ChainModel(mass=mesh.mass_kg, mass_min=mesh.mass_kg - emptied, length=mesh.length_m, tables=mesh.tables, table_index=mesh.table_index,
                       closed=False, strain0=strain0, eta=eta, f_const=mesh.gravity_N, coulomb=mesh.drag_N,
                       actuators=brakes, takeup=takeup, one_way=one_way, breakaway=design.dynamics.breakaway_factor,
                       slip_drives=slip_drives(design, mesh))
@@ -857,7 +868,8 @@ def simulate_scenario(design: Design, static: StaticResult, scenario: Scenario,
     travel = float(np.mean(sims[-1].x_final))
     warnings.append(f"material on the move: its weight and drag travel with the belt (it moved {travel:.0f} m); "
                     "feeding (assumed) runs at the capacity x v / v_design while the belt runs at >= 90 % speed and "
-                    "stops at a trip or stop command; the belt's inertia and sag law keep the load case's material")
+                    "stops at a trip or stop command; the belt's inertia and the carry strand's sag law follow it "
+                    f"({mesh.level_fraction.size if mesh.level_fraction is not None else 0} load levels)")
     res = _collect(design, scenario, mesh, sims, where, ctl, strain0, T0, events, warnings, f_damp)
     return res
 

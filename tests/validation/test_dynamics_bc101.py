@@ -69,7 +69,10 @@ def test_wave_front_reaches_the_tail_when_the_wave_speed_says(bc101):
     # loss factor 0.01 at 1 Hz: eta = 1.6 ms, little enough that the front stays sharp
     d = dataclasses.replace(d, belt=dataclasses.replace(d.belt, loss_factor=0.01),
                             dynamics=dataclasses.replace(d.dynamics, damping_frequency_Hz=1.0))
-    res = simulate_scenario(d, r, Scenario(name="b", kind="brake", load="full", duration_s=2.0),
+    # (empty: on the loaded belt the load's back edge leaves the loading point beside the tail
+    # at the trip, and the span unloading there changes the tail's tension before the front
+    # arrives -- material on the move, tested in test_material_on_the_move.py)
+    res = simulate_scenario(d, r, Scenario(name="b", kind="brake", load="empty", duration_s=2.0),
                             output_interval_s=0.005)
     m = res.mesh
     tail, drive2 = m.stations["tail"], m.stations["drive 2"]
