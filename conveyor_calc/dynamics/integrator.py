@@ -524,19 +524,7 @@ def critical_time_step(model: ChainModel) -> float:
     Prescribed nodes do not move and drop out of the bound; ``m_i`` is the least mass the node
     may reach in the run (``ChainModel.mass_min``).
     """
-    m = model.mass_min
-    N, M = model.n_nodes, model.n_elements
-    kmax = np.array([_table_kmax(t) for t in model.tables])
-    k = kmax[model.table_index] / model.length
-    p = np.arange(M)
-    q = (p + 1) % N
-    row = np.zeros(N)
-    fixed = np.zeros(N, bool)
-    fixed[list(model.prescribed) + list(model.fixed)] = True
-    for a, b in ((p, q), (q, p)):
-        off = np.where(fixed[b], 0.0, k / np.sqrt(m[a] * m[b]))
-        np.add.at(row, a, k / m[a] + off)
-    row[fixed] = 0.0
+    row = _gershgorin_rows(model, model.mass_min)
     lam = row.max()
     return 2.0 / math.sqrt(lam) if lam > 0 else math.inf
 
