@@ -77,6 +77,30 @@ STOP_SPEED_FRACTION = 0.01
 SPEED_LOOP_TIME_S = 0.5  # closed-loop time constant aimed at by the VFD speed loop
 DRAG_SPEED_FRACTIONS = (0.01, 0.05, 0.2, 0.5, 1.0)
 MATERIAL_INTERVAL_S = 0.25  # material on the move is advanced at this interval (or CFL 0.5)
+#: the time histories of a scenario (every node's displacement and velocity, every element's
+#: tension, at the output interval) are kept within this many bytes: a one-hour run at 0.05 s
+#: on BC101 would need 1.3 GB; beyond it the output interval is lengthened, with a warning
+#: (the envelopes, peaks and their times still see every time step)
+HISTORY_BUDGET_BYTES = 256e6
+
+
+def history_output_interval_s(out_dt: float, duration_s: float, n_nodes: int, n_elements: int,
+                              budget_bytes: float = HISTORY_BUDGET_BYTES) -> float:
+    """The output interval [s] that keeps the history of a run within ``budget_bytes``:
+    ``out_dt`` if it fits, else the next multiple of it that does (float64 histories of
+    2 values per node, 1 per element and the take-up's 4 per sample).
+
+    >>> history_output_interval_s(0.05, 60.0, 739, 738)
+    0.05
+    >>> history_output_interval_s(0.05, 3600.0, 739, 738)   # one hour of BC101: 1.3 GB at 0.05 s
+    0.25
+    """
+    per_sample = 8.0 * (2 * n_nodes + n_elements + 4)
+    samples = duration_s / out_dt + 2
+    if samples * per_sample <= budget_bytes:
+        return out_dt
+    k = math.ceil(samples * per_sample / budget_bytes)
+    return round(out_dt * k, 9)
 
 
 @dataclass
@@ -770,6 +794,15 @@ def simulate_scenario(design: Design, static: StaticResult, scenario: Scenario,
     kind = scenario.kind
     ramp = scenario.ramp_s if scenario.ramp_s is not None else max(10.0, v * 5.0)
     out_dt = output_interval_s or design.dynamics.output_interval_s
+    history_note = None
+    fitted = history_output_interval_s(out_dt, scenario.duration_s, mesh.n_nodes, mesh.n_elements,
+                                       HISTORY_BUDGET_BYTES)
+    if fitted != out_dt:
+        history_note = (f"dynamics.output_interval_s: {out_dt:g} s would keep "
+                        f"{8.0 * (2 * mesh.n_nodes + mesh.n_elements + 4) * scenario.duration_s / out_dt / 1e9:.1f} GB "
+                        f"of time history for this {scenario.duration_s:g} s scenario; the histories are kept every "
+                        f"{fitted:g} s instead (peaks, least tensions and their times still see every time step)")
+        out_dt = fitted
     running = kind in ("hold", "stop", "brake", "emergency_stop", "restart", "controlled_stop")
     T0 = mesh.static_tension_N if running else at_rest_tensions(mesh)
     strain0 = _strain(mesh, T0)
@@ -865,6 +898,8 @@ def simulate_scenario(design: Design, static: StaticResult, scenario: Scenario,
                         if progress else None)
         sims.append(sim2)
     warnings = _warnings(design, scenario, method_note, damping_note) + tu_warn
+    if history_note:
+        warnings.append(history_note)
     travel = float(np.mean(sims[-1].x_final))
     warnings.append(f"material on the move: its weight and drag travel with the belt (it moved {travel:.0f} m); "
                     "feeding (assumed) runs at the capacity x v / v_design while the belt runs at >= 90 % speed and "

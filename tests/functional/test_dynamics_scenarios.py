@@ -240,3 +240,20 @@ def test_bc101_starts_direct_on_line_and_reports_the_slip():
     assert res.drive_slip_m > 1.0
     assert not {c.name: c for c in res.checks}["drive slip during the event"].passed
     assert res.energy_error < 0.02
+
+
+def test_a_long_scenario_keeps_its_history_within_the_budget_and_says_so(short, monkeypatch):
+    """The histories are thinned (with a warning naming dynamics.output_interval_s) when they
+    would pass the memory budget; the envelope still sees every step, so the peaks agree with
+    the full-history run."""
+    import conveyor_calc.dynamics.scenarios as sc
+    d, r = short
+    scen = Scenario(name="b", kind="brake", duration_s=20.0)
+    full = simulate_scenario(d, r, scen)
+    monkeypatch.setattr(sc, "HISTORY_BUDGET_BYTES", 0.25 * full.time_s.size * 8.0 * (
+        2 * full.mesh.n_nodes + full.mesh.n_elements + 4))
+    thin = simulate_scenario(d, r, scen)
+    assert thin.time_s.size < 0.3 * full.time_s.size
+    assert any(w.startswith("dynamics.output_interval_s:") and "GB" in w for w in thin.warnings)
+    assert np.allclose(thin.element_T_max_N, full.element_T_max_N, rtol=1e-12)
+    assert np.allclose(thin.element_T_min_N, full.element_T_min_N, rtol=1e-12)
