@@ -529,6 +529,7 @@ class TakeUp:
     hold_when_braking: bool = True
     carriage_friction_N: float = 0.0
     start_position_m: float | None = None
+    size_for_stopping: bool = True
 
     SPEC: ClassVar[tuple[FieldSpec, ...]] = (
         _spec("type", "type", kind=CHOICE, choices=TAKEUP_TYPES, required=True, label="Take-up type"),
@@ -548,6 +549,10 @@ class TakeUp:
         _spec("start_position_m", "start_position_m", "m", default=None, minimum=0,
               label="Carriage start position", help="Carriage position at the start of a scenario, from the end "
               "of travel with the shortest belt path; default: mid-travel (ASSUMED). Needs travel_m"),
+        _spec("size_for_stopping", "size_for_stopping", kind=BOOL, default=True, label="Size for stopping",
+              help="A sized take-up (no force given) also meets the sag limit in the stopping state with the "
+              "brakes' full torque, as DIN 22101 asks for every operating state; false: running and starting "
+              "only (the stop is then checked, not sized for)"),
     )
 
     def __post_init__(self):

@@ -154,7 +154,9 @@ def run_static(design: Design, methods: tuple[str, ...] | None = None,
         solvers_by[name] = solvers
         if C is None:
             C = next(iter(solvers.values())).C
-        required = {lc: s.required_takeup_N() for lc, s in solvers.items()}
+        held = design.takeup.type == "fixed" or (design.takeup.type == "winch" and design.takeup.hold_when_braking
+                                                  and bool(design.brakes))
+        required = {lc: s.required_takeup_N(design.takeup.size_for_stopping, held) for lc, s in solvers.items()}
         if as_built is None:
             as_built = _as_built_takeup(design, solvers, required)
         states = _design_states(design, solvers, as_built)
@@ -245,7 +247,7 @@ def _case_result(design: Design, loop: Loop, solver: CaseSolver, run: LoopState,
     min_return = float(min(T[i] for i in return_nodes)) if return_nodes else math.inf
     # sag at starting and stopping (the accelerating and decelerating belt): the same limits
     Tp = sp.tension_N if sp is not None else T
-    least = {"starting": Ts, "stopping": Tp}
+    need = solver.sag_requirements_N()
     ratios_c, ratios_r = [], []
     for s in loop.segments:
         if s.kind != "strand":
@@ -269,19 +271,18 @@ def _case_result(design: Design, loop: Loop, solver: CaseSolver, run: LoopState,
               sf >= crit.belt_safety_factor_required, f">= {crit.belt_safety_factor_required:g}", lc, m),
         Check("belt safety factor, starting", sf_s, sf_start_req, "", sf_s >= sf_start_req,
               f">= {sf_start_req:.3g}", lc, m),
-        Check("sag, carry strand (least tension)", min_carry / 1e3, sag_carry / 1e3, "kN",
-              min_carry >= sag_carry - 1.0, f">= {sag_carry / 1e3:.2f}", lc, m),
-        Check("sag, return strand (least tension)", min_return / 1e3, sag_return / 1e3, "kN",
-              min_return >= sag_return - 1.0, f">= {sag_return / 1e3:.2f}", lc, m),
     ]
-    for when, Tw in least.items():
-        lo_c = float(min(Tw[i] for i in carry_nodes))
-        checks.append(Check(f"sag, carry strand, {when} (least tension)", lo_c / 1e3, sag_carry / 1e3, "kN",
-                            lo_c >= sag_carry - 1.0, f">= {sag_carry / 1e3:.2f}", lc, m))
-        if return_nodes:
-            lo_r = float(min(Tw[i] for i in return_nodes))
-            checks.append(Check(f"sag, return strand, {when} (least tension)", lo_r / 1e3, sag_return / 1e3, "kN",
-                                lo_r >= sag_return - 1.0, f">= {sag_return / 1e3:.2f}", lc, m))
+    # sag: every node against its own requirement (the strand's idler pitch and the material
+    # it carries in this load case: an empty incline of a declines-loaded case needs only the
+    # empty belt's tension); the check reports the node with the least margin
+    for when, Tw in (("", T), ("starting", Ts), ("stopping", Tp)):
+        for strand, idx in (("carry", carry_nodes), ("return", return_nodes)):
+            if not idx:
+                continue
+            i = min(idx, key=lambda k: Tw[k] - need[k])
+            label = f"sag, {strand} strand{', ' + when if when else ''} (least tension)"
+            checks.append(Check(label, float(Tw[i]) / 1e3, float(need[i]) / 1e3, "kN", Tw[i] >= need[i] - 1.0,
+                                f">= {need[i] / 1e3:.2f}", lc, m, location=slack_belt.where(loop, i)))
     checks += [
         Check("installed power", abs(motor_W) / 1e3, d.installed_power_W / 1e3, "kW",
               abs(motor_W) <= d.installed_power_W, f"<= {d.installed_power_W / 1e3:.0f}", lc, m),

@@ -552,17 +552,26 @@ class CaseSolver:
                                                    d.criteria.sag_limit_return_ratio))
         return best
 
-    def required_takeup_N(self) -> tuple[float, LoopState, LoopState]:
-        """The least take-up force meeting slip and sag, running and starting, to within
-        1 N; its running and starting states. The stop is checked, not sized for: its
-        quasi-static state with the full brake torque is an upper bound of the deceleration,
-        and the dynamic scenarios judge the stop."""
+    def required_takeup_N(self, stopping: bool = False, held: bool = False) -> tuple[float, LoopState, LoopState]:
+        """The least take-up force meeting slip (running and starting) and sag (running,
+        starting and, with ``stopping``, stopping) to within 1 N; its running and starting
+        states.
+
+        DIN 22101 asks the least tensions for grip and sag to hold "in any operating and
+        loading state", so a take-up the program sizes covers the stop by default
+        (``[takeup] size_for_stopping``): the stopping state with the brakes' full torque,
+        the upper bound of the deceleration (:meth:`_drive_and_acceleration`). ``held``: the
+        take-up keeps the belt length through the stop (a fixed take-up, or a winch that
+        holds during braking), so the stop has the running state's mean tension."""
         force = self._initial_force()
-        run = st = None
+        run = st = sp = None
         for _ in range(100):
             run = self.state(force, "run", None if run is None else run.tension_N)
             st = self.state(force, "start", None if st is None else st.tension_N)
-            short = self.shortfall_N(run, st)
+            if stopping:
+                sp = (self.state_for_mean_tension(self.mean_tension_N(run), "stop") if held
+                      else self.state(force, "stop", None if sp is None else sp.tension_N))
+            short = self.shortfall_N(run, st, sp)
             if abs(short) < 1.0:
                 break
             # T_in + T_out = F at the take-up: raising both by `short` needs 2 x short

@@ -284,7 +284,9 @@ def test_a_stop_that_pushes_the_belt_fails_the_slack_check_with_where():
     stop gets its own failing "belt goes slack, stopping" check and a warning, as running and
     starting do."""
     from conveyor_calc.static.slack import STOPPING
-    r = run_static(design_from_dict(sample_dict("downhill_regenerative")), ("iso5048",))
+    d = sample_dict("downhill_regenerative")
+    d["takeup"]["size_for_stopping"] = False  # (the sized take-up would cover the stop)
+    r = run_static(design_from_dict(d), ("iso5048",))
     stop = [c for c in r.checks if c.name == STOPPING]
     assert len(stop) == len(r.load_cases)
     empty = next(c for c in stop if c.load_case == "empty")

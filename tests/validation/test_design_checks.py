@@ -167,7 +167,7 @@ def test_a_lifted_pulley_shortens_the_transition_and_bc101_head_by_hand(bc101):
     m2 = 2 * S_W ** 3 * math.sin(LAM) ** 2 / (3 * B)
     L = math.sqrt(E * (H_EDGE ** 2 - m2) / (2 * (1.3 * RATED - T / B)))
     assert head.limit == pytest.approx(L, rel=1e-9)
-    assert L == pytest.approx(7.0, abs=0.1)
+    assert L == pytest.approx(7.2, abs=0.1)  # (the take-up sized for running, starting and stopping)
     lifted = float(head.rule.split("; ")[1].split(" m")[0])
     assert lifted < head.limit
     assert head.value == 9 and head.passed

@@ -68,8 +68,11 @@ def test_sag_limit_governs_when_tight(worked_example):
     need = 1.5 * q * 9.81 / (8 * 0.005)
     assert c.sag_min_tension_carry_N == pytest.approx(need, rel=1e-9)
     # the sized take-up is rounded up to the next 1 kN above 100 kN: the least carry tension
-    # is at most half a step above the limit
-    assert need <= c.min_tension_carry_N <= need + 500.0
+    # of the governing state (running, starting or, by default, stopping) is at most half a
+    # step above the limit
+    carry = [n.index for n in r.loop.nodes if n.strand == "carry"]
+    least = min(float(T[carry].min()) for T in (c.tension_N, c.tension_start_N, c.tension_stop_N))
+    assert need - 1.0 <= least <= need + 500.0
     assert c.sag_min_tension_return_N == pytest.approx(2.5 * 14.28 * 9.81 / (8 * 0.005), rel=1e-9)
 
 

@@ -245,8 +245,50 @@ def test_hard_braking_can_fail_the_stopping_sag(worked_example):
     """A brake much stronger than the drive decelerates the belt hard: the carry strand
     behind the head drive slackens and the stopping sag check says so."""
     worked_example["brakes"] = [{"name": "B", "pulley": "drive", "count": 1, "torque_kNm": 2.0}]
+    worked_example["takeup"]["size_for_stopping"] = False  # (sized for running and starting only)
     res = run_static(design_from_dict(worked_example), ("iso5048",))
     c = res.case("iso5048", "full")
     stop = next(ch for ch in c.checks if ch.name == "sag, carry strand, stopping (least tension)")
     run = next(ch for ch in c.checks if ch.name == "sag, carry strand (least tension)")
     assert run.passed and not stop.passed
+    # by default the sized take-up covers the stop too (DIN 22101: every operating state): the
+    # stopping sag passes, the take-up force is larger, and the stop's least margin is the
+    # rounding of the take-up force at most
+    worked_example["takeup"]["size_for_stopping"] = True
+    res2 = run_static(design_from_dict(worked_example), ("iso5048",))
+    c2 = res2.case("iso5048", "full")
+    stop2 = next(ch for ch in c2.checks if ch.name == "sag, carry strand, stopping (least tension)")
+    assert stop2.passed and c2.takeup_force_N > c.takeup_force_N
+    assert stop2.value - stop2.limit < 1.0  # kN: (the force is rounded up to 1 kN steps above 100 kN)
+
+
+def test_each_sag_check_holds_every_node_to_the_load_it_carries():
+    """The sag rule of a node is a (q_B + q_G) g / (8 s) with the idler pitch of its strand
+    and the material its adjoining segments carry in the load case (written out here); every
+    carry sag check of BC101, in every load case and state, reports the node of the least
+    margin against that rule (partly loaded cases included: an empty incline needs only the
+    empty belt's tension)."""
+    from conveyor_calc.static.tension import is_loaded
+
+    d = design_from_dict(sample_dict("bc101"))
+    d = dataclasses.replace(d, takeup=dataclasses.replace(d.takeup, size_for_stopping=False))
+    r = run_static(d, ("iso5048",))
+    loop, s = r.loop, d.criteria.sag_limit
+    a, qB, qG = d.carry_idlers.spacing_m, d.belt.mass_kg_m, d.material_load_kg_m
+    for lc in r.load_cases:
+        c = r.case("iso5048", lc)
+        need = {}
+        for n in loop.nodes:
+            if n.strand != "carry":
+                continue
+            segs = [g for g in (loop.segments[n.index], loop.segments[n.index - 1])
+                    if g.kind == "strand" and g.strand == "carry"]
+            loaded = any(is_loaded(g, lc) for g in segs)
+            need[n.index] = a * (qB + (qG if loaded else 0.0)) * G / (8 * s)
+        for when, T in (("", c.tension_N), (", starting", c.tension_start_N), (", stopping", c.tension_stop_N)):
+            ch = next(x for x in c.checks if x.name == f"sag, carry strand{when} (least tension)")
+            i = min(need, key=lambda k: T[k] - need[k])
+            assert ch.limit * 1e3 == pytest.approx(need[i], rel=1e-9)
+            assert ch.value * 1e3 == pytest.approx(T[i], rel=1e-9)
+            assert ch.passed == (T[i] >= need[i] - 1.0)
+            assert ch.location.startswith(loop.nodes[i].name or "chainage")
