@@ -1,4 +1,5 @@
-"""Helpers for the TUI tests: an isolated config dir, and waiting for the background runs."""
+"""Helpers for the TUI tests: an isolated config dir, copies of the samples, the app started
+on a design (or on the start screen) and waited for, and what the screen shows as text."""
 
 from __future__ import annotations
 
@@ -6,6 +7,7 @@ import asyncio
 import functools
 import inspect
 import shutil
+from contextlib import asynccontextmanager
 from pathlib import Path
 
 import pytest
@@ -21,17 +23,24 @@ def _config_dir(tmp_path_factory, monkeypatch):
 
 
 @pytest.fixture
-def bc101_toml(tmp_path) -> Path:
-    p = tmp_path / "bc101.toml"
-    shutil.copy(SAMPLES / "bc101.toml", p)
-    return p
+def copy_sample(tmp_path):
+    """``copy_sample("short_horizontal.toml")``: a copy of a bundled sample in the test's
+    folder, so saving never writes into samples/."""
+    def copy(name: str) -> Path:
+        p = tmp_path / name
+        shutil.copy(SAMPLES / name, p)
+        return p
+    return copy
 
 
 @pytest.fixture
-def bc101_xlsx(tmp_path) -> Path:
-    p = tmp_path / "bc101.xlsx"
-    shutil.copy(SAMPLES / "bc101.xlsx", p)
-    return p
+def bc101_toml(copy_sample) -> Path:
+    return copy_sample("bc101.toml")
+
+
+@pytest.fixture
+def bc101_xlsx(copy_sample) -> Path:
+    return copy_sample("bc101.xlsx")
 
 
 async def wait_until(pilot, cond, timeout_s: float = 20.0, step_s: float = 0.05) -> None:
@@ -52,6 +61,62 @@ async def main_ready(pilot, runs: int = 1):
                      and not app.screen.computing)
     await pilot.pause()
     return app.screen
+
+
+@asynccontextmanager
+async def open_design(path, size: tuple[int, int] = (80, 24)):
+    """``async with open_design(path) as (app, pilot, screen)``: the app on ``path`` at
+    ``size``, once the main screen has finished its first static run."""
+    from tui.app import ConveyorApp
+    app = ConveyorApp(path)
+    async with app.run_test(size=size) as pilot:
+        yield app, pilot, await main_ready(pilot)
+
+
+@asynccontextmanager
+async def start_screen(size: tuple[int, int] = (80, 24)):
+    """``async with start_screen() as (app, pilot)``: the app without a file, on its start screen."""
+    from tui.app import ConveyorApp
+    from tui.screens.start import StartScreen
+    app = ConveyorApp()
+    async with app.run_test(size=size) as pilot:
+        await wait_until(pilot, lambda: isinstance(app.screen, StartScreen))
+        yield app, pilot
+
+
+async def show_group(pilot, screen, name: str, enter: bool = False):
+    """Highlight the editor's group ``name`` (``"Belt"``) and wait until its fields are shown;
+    ``enter``: select it as Enter does (the focus goes to its first field). Returns the list."""
+    from textual.widgets import OptionList
+    groups = screen.query_one("#groups", OptionList)
+    index = next(i for i in range(groups.option_count) if groups.get_option_at_index(i).id == name)
+    groups.focus()
+    groups.highlighted = index
+    if enter:
+        await pilot.press("enter")
+    await wait_until(pilot, lambda: screen.query_one("#editor")._shown == index)
+    await pilot.pause()
+    return groups
+
+
+async def type_into(pilot, screen, field_id: str, text: str):
+    """Focus the field ``#field_id``, clear it and type ``text`` key by key."""
+    w = screen.query_one(f"#{field_id}")
+    w.focus()
+    await pilot.press("ctrl+a", "ctrl+k")
+    await pilot.press(*list(text))
+    return w
+
+
+def screen_text(app) -> str:
+    """The whole screen as lines of plain text (from the SVG screenshot: what a user sees)."""
+    import html
+    import re
+    svg = app.export_screenshot()
+    rows: dict[float, list] = {}
+    for m in re.finditer(r'<text class="[^"]*" x="([\d.]+)" y="([\d.]+)"[^>]*>(.*?)</text>', svg):
+        rows.setdefault(float(m.group(2)), []).append((float(m.group(1)), html.unescape(m.group(3))))
+    return "\n".join("".join(t for _, t in sorted(r)) for _, r in sorted(rows.items())).replace("\xa0", " ")
 
 
 def sync(fn):

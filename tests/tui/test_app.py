@@ -7,13 +7,11 @@ import pytest
 from textual.widgets import Input, OptionList
 
 from conveyor_calc.model.design import Belt
-from tui.app import ConveyorApp
 from tui.screens.dialogs import ConfirmScreen, EditCellScreen, HelpScreen, PathScreen
 from tui.screens.main import MainScreen
-from tui.screens.start import StartScreen
-from tui.widgets.editor import DesignTable, FieldInput, FieldRow
+from tui.widgets.editor import DesignTable, FieldRow
 
-from .conftest import main_ready, sync, text_of, wait_until
+from .conftest import main_ready, open_design, show_group, start_screen, sync, text_of, type_into, wait_until
 
 SIZE = (100, 32)
 
@@ -22,29 +20,9 @@ def _spec(key):
     return next(s for s in Belt.SPEC if s.key == key)
 
 
-async def _goto_group(pilot, screen, name):
-    groups = screen.query_one("#groups", OptionList)
-    index = next(i for i in range(groups.option_count) if groups.get_option_at_index(i).id == name)
-    groups.focus()
-    groups.highlighted = index
-    await pilot.press("enter")
-    await wait_until(pilot, lambda: screen.query_one("#editor")._shown == index)
-    await pilot.pause()
-
-
-async def _type_into(pilot, screen, field_id, text):
-    w = screen.query_one(f"#{field_id}", FieldInput)
-    w.focus()
-    await pilot.press("ctrl+a", "ctrl+k")
-    await pilot.press(*list(text))
-    return w
-
-
 @sync
 async def test_open_sample_from_the_start_screen_and_see_the_verdict():
-    app = ConveyorApp()
-    async with app.run_test(size=SIZE) as pilot:
-        await wait_until(pilot, lambda: isinstance(app.screen, StartScreen))
+    async with start_screen(SIZE) as (app, pilot):
         options = app.screen.query_one(OptionList)
         ids = [options.get_option_at_index(i).id for i in range(options.option_count)]
         target = next(i for i, x in enumerate(ids) if x and x.endswith("bc101.toml"))
@@ -60,12 +38,10 @@ async def test_open_sample_from_the_start_screen_and_see_the_verdict():
 
 @sync
 async def test_bad_value_message_then_fix_updates_results_and_what_changed(bc101_toml):
-    app = ConveyorApp(bc101_toml)
-    async with app.run_test(size=SIZE) as pilot:
-        screen = await main_ready(pilot)
+    async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
         first = screen.result
-        await _goto_group(pilot, screen, "Belt")
-        await _type_into(pilot, screen, "f-belt--width_mm", "18x0")
+        await show_group(pilot, screen, "Belt", enter=True)
+        await type_into(pilot, screen, "f-belt--width_mm", "18x0")
         await wait_until(pilot, lambda: screen.validation is not None and screen.validation.problems
                          and not screen.computing)
         row = next(r for r in screen.query(FieldRow) if r.path == "belt.width_mm")
@@ -76,7 +52,7 @@ async def test_bad_value_message_then_fix_updates_results_and_what_changed(bc101
         assert screen.result is first
         # fix it: a wider belt, the results are recomputed and the change is shown
         runs = screen.runs
-        await _type_into(pilot, screen, "f-belt--width_mm", "2000")
+        await type_into(pilot, screen, "f-belt--width_mm", "2000")
         await wait_until(pilot, lambda: screen.runs > runs and not screen.computing and not screen.validation.problems)
         assert screen.design.belt.width_m == pytest.approx(2.0)
         assert screen.result is not first
@@ -86,13 +62,11 @@ async def test_bad_value_message_then_fix_updates_results_and_what_changed(bc101
 
 @sync
 async def test_what_changed_after_more_capacity(bc101_toml):
-    app = ConveyorApp(bc101_toml)
-    async with app.run_test(size=SIZE) as pilot:
-        screen = await main_ready(pilot)
+    async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
         old = screen.result.governing("full").effective_tension_N
-        await _goto_group(pilot, screen, "Material")
+        await show_group(pilot, screen, "Material", enter=True)
         runs = screen.runs
-        await _type_into(pilot, screen, "f-material--capacity_t_h", "12000")
+        await type_into(pilot, screen, "f-material--capacity_t_h", "12000")
         await wait_until(pilot, lambda: screen.runs > runs and not screen.computing)
         new = screen.result.governing("full").effective_tension_N
         assert new > old
@@ -105,11 +79,9 @@ async def test_what_changed_after_more_capacity(bc101_toml):
 
 @sync
 async def test_table_edit_add_duplicate_move_delete_and_undo(bc101_toml):
-    app = ConveyorApp(bc101_toml)
-    async with app.run_test(size=SIZE) as pilot:
-        screen = await main_ready(pilot)
+    async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
         doc = screen.doc
-        await _goto_group(pilot, screen, "Profile")
+        await show_group(pilot, screen, "Profile", enter=True)
         table = screen.query_one("#t-profile", DesignTable)
         assert app.focused is table
         n = len(doc.rows("profile"))
@@ -138,11 +110,9 @@ async def test_table_edit_add_duplicate_move_delete_and_undo(bc101_toml):
 @sync
 async def test_save_toml_keeps_assumed_comments(bc101_toml):
     before = bc101_toml.read_text(encoding="utf-8")
-    app = ConveyorApp(bc101_toml)
-    async with app.run_test(size=SIZE) as pilot:
-        screen = await main_ready(pilot)
-        await _goto_group(pilot, screen, "Material")
-        await _type_into(pilot, screen, "f-material--bulk_density_t_m3", "1.9")
+    async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
+        await show_group(pilot, screen, "Material", enter=True)
+        await type_into(pilot, screen, "f-material--bulk_density_t_m3", "1.9")
         await pilot.press("ctrl+s")
         await wait_until(pilot, lambda: not screen.doc.dirty)
     after = bc101_toml.read_text(encoding="utf-8")
@@ -152,12 +122,10 @@ async def test_save_toml_keeps_assumed_comments(bc101_toml):
 
 @sync
 async def test_save_to_the_workbook_and_reopen_it(bc101_xlsx):
-    app = ConveyorApp(bc101_xlsx)
-    async with app.run_test(size=SIZE) as pilot:
-        screen = await main_ready(pilot)
-        await _goto_group(pilot, screen, "Belt")
+    async with open_design(bc101_xlsx, SIZE) as (app, pilot, screen):
+        await show_group(pilot, screen, "Belt", enter=True)
         runs = screen.runs
-        await _type_into(pilot, screen, "f-belt--width_mm", "2000")
+        await type_into(pilot, screen, "f-belt--width_mm", "2000")
         await wait_until(pilot, lambda: screen.runs > runs and not screen.computing)
         await pilot.press("ctrl+s")
         await wait_until(pilot, lambda: not screen.doc.dirty, timeout_s=40)
@@ -173,9 +141,7 @@ async def test_save_to_the_workbook_and_reopen_it(bc101_xlsx):
 async def test_refused_workbook_save_offers_save_as(bc101_xlsx, monkeypatch):
     from conveyor_calc.workbook import files
     monkeypatch.setattr(files, "lossy_content", lambda *a, **k: ["a picture on sheet 'Conveyor'"])
-    app = ConveyorApp(bc101_xlsx)
-    async with app.run_test(size=SIZE) as pilot:
-        screen = await main_ready(pilot)
+    async with open_design(bc101_xlsx, SIZE) as (app, pilot, screen):
         await pilot.press("ctrl+s")
         await wait_until(pilot, lambda: isinstance(app.screen, ConfirmScreen), timeout_s=40)
         assert "a picture on sheet 'Conveyor'" in text_of(app.screen.query_one(".dialog-text"))
@@ -190,11 +156,9 @@ async def test_refused_workbook_save_offers_save_as(bc101_xlsx, monkeypatch):
 
 @sync
 async def test_quit_with_unsaved_changes_asks_first(bc101_toml):
-    app = ConveyorApp(bc101_toml)
-    async with app.run_test(size=SIZE) as pilot:
-        screen = await main_ready(pilot)
-        await _goto_group(pilot, screen, "Belt")
-        await _type_into(pilot, screen, "f-belt--speed_m_s", "5")
+    async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
+        await show_group(pilot, screen, "Belt", enter=True)
+        await type_into(pilot, screen, "f-belt--speed_m_s", "5")
         await pilot.press("ctrl+q")
         await wait_until(pilot, lambda: isinstance(app.screen, ConfirmScreen))
         await pilot.press("escape")  # Escape closes the dialog: nothing happens
@@ -215,9 +179,7 @@ async def test_help_and_dynamic_results_message_reach_the_verdict(bc101_toml):
     class Result:  # what the dynamics screen hands over: something with checks
         checks = (Check("belt safety factor, dynamic", 3.0, 4.5, "", False, ">= 4.5"),)
 
-    app = ConveyorApp(bc101_toml)
-    async with app.run_test(size=SIZE) as pilot:
-        screen = await main_ready(pilot)
+    async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
         await pilot.press("f1")
         assert isinstance(app.screen, HelpScreen)
         await pilot.press("escape")
@@ -233,9 +195,7 @@ async def test_help_and_dynamic_results_message_reach_the_verdict(bc101_toml):
 async def test_dynamics_key_without_the_dynamics_screen_says_so(bc101_toml, monkeypatch):
     import tui.screens.main as main
     monkeypatch.setattr(main, "dynamics_screen_class", lambda: None)
-    app = ConveyorApp(bc101_toml)
-    async with app.run_test(size=SIZE) as pilot:
-        screen = await main_ready(pilot)
+    async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
         await pilot.press("ctrl+r")
         await pilot.pause()
         assert isinstance(app.screen, MainScreen) and screen is app.screen
@@ -244,9 +204,7 @@ async def test_dynamics_key_without_the_dynamics_screen_says_so(bc101_toml, monk
 
 @sync
 async def test_new_design_from_the_template_then_save_as_toml(tmp_path):
-    app = ConveyorApp()
-    async with app.run_test(size=SIZE) as pilot:
-        await wait_until(pilot, lambda: isinstance(app.screen, StartScreen))
+    async with start_screen(SIZE) as (app, pilot):
         await pilot.press("n")
         screen = await main_ready(pilot)
         assert screen.result is None and "INVALID" in text_of(screen.query_one("#verdict"))
@@ -262,11 +220,9 @@ async def test_new_design_from_the_template_then_save_as_toml(tmp_path):
 
 @sync
 async def test_quit_save_first_saves_then_quits(bc101_toml):
-    app = ConveyorApp(bc101_toml)
-    async with app.run_test(size=SIZE) as pilot:
-        screen = await main_ready(pilot)
-        await _goto_group(pilot, screen, "Belt")
-        await _type_into(pilot, screen, "f-belt--speed_m_s", "5")
+    async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
+        await show_group(pilot, screen, "Belt", enter=True)
+        await type_into(pilot, screen, "f-belt--speed_m_s", "5")
         await pilot.press("ctrl+q")
         await wait_until(pilot, lambda: isinstance(app.screen, ConfirmScreen))
         app.screen.query_one("#save").press()

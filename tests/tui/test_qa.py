@@ -2,25 +2,14 @@
 
 from __future__ import annotations
 
-from textual.widgets import OptionList, Static
+from textual.widgets import Static
 
-from tui.app import ConveyorApp
 from tui.document import same_value
-from tui.widgets.editor import FieldInput, FieldSelect
+from tui.widgets.editor import FieldSelect
 
-from .conftest import main_ready, sync, wait_until
+from .conftest import main_ready, open_design, screen_text, show_group, start_screen, sync, type_into, wait_until
 
 SIZE = (80, 24)
-
-
-async def _show_group(pilot, screen, name):
-    groups = screen.query_one("#groups", OptionList)
-    index = next(i for i in range(groups.option_count) if groups.get_option_at_index(i).id == name)
-    groups.focus()
-    groups.highlighted = index
-    await wait_until(pilot, lambda: screen.query_one("#editor")._shown == index)
-    await pilot.pause()
-    return groups
 
 
 def test_an_int_and_a_float_of_equal_value_are_the_same_input():
@@ -35,15 +24,11 @@ async def test_looking_at_a_group_is_no_edit_and_saving_keeps_the_files_3_0(bc10
     ``3``; showing it made an undo step and a save rewrote the line as ``spacing_m = 3``."""
     line = "spacing_m = 3.0                  # ASSUMED"
     assert line in bc101_toml.read_text(encoding="utf-8")
-    app = ConveyorApp(bc101_toml)
-    async with app.run_test(size=SIZE) as pilot:
-        screen = await main_ready(pilot)
-        await _show_group(pilot, screen, "Idlers")
+    async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
+        await show_group(pilot, screen, "Idlers")
         assert not screen.doc.can_undo
-        await _show_group(pilot, screen, "Material")
-        w = screen.query_one("#f-material--bulk_density_t_m3", FieldInput)
-        w.focus()
-        await pilot.press("ctrl+a", "ctrl+k", "1", ".", "9")
+        await show_group(pilot, screen, "Material")
+        await type_into(pilot, screen, "f-material--bulk_density_t_m3", "1.9")
         await pilot.press("ctrl+s")
         await wait_until(pilot, lambda: not screen.doc.dirty)
     assert line in bc101_toml.read_text(encoding="utf-8")
@@ -52,10 +37,8 @@ async def test_looking_at_a_group_is_no_edit_and_saving_keeps_the_files_3_0(bc10
 @sync
 async def test_tab_from_the_group_list_lands_on_the_first_field(bc101_toml):
     """The form's scroll container took the focus first: one Tab showed nothing focused."""
-    app = ConveyorApp(bc101_toml)
-    async with app.run_test(size=SIZE) as pilot:
-        screen = await main_ready(pilot)
-        await _show_group(pilot, screen, "Belt")
+    async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
+        await show_group(pilot, screen, "Belt")
         await pilot.press("tab")
         await pilot.pause()
         assert app.focused is screen.query_one("#f-belt--width_mm")
@@ -64,10 +47,8 @@ async def test_tab_from_the_group_list_lands_on_the_first_field(bc101_toml):
 @sync
 async def test_down_on_a_choice_moves_to_the_next_field_and_enter_opens_it(bc101_toml):
     """Down on a Select opened its list: Up/Down through the fields got stuck there."""
-    app = ConveyorApp(bc101_toml)
-    async with app.run_test(size=SIZE) as pilot:
-        screen = await main_ready(pilot)
-        await _show_group(pilot, screen, "Belt")
+    async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
+        await show_group(pilot, screen, "Belt")
         sel = screen.query_one("#f-belt--type", FieldSelect)
         sel.focus()
         await pilot.press("down")
@@ -86,10 +67,8 @@ async def test_down_on_a_choice_moves_to_the_next_field_and_enter_opens_it(bc101
 async def test_passing_over_a_group_with_a_table_leaves_no_help_of_that_table(bc101_toml):
     """Arrowing down the group list past "Drives and brakes" left the brakes table's help
     (``brakes[0].name``) under the Take-up fields."""
-    app = ConveyorApp(bc101_toml)
-    async with app.run_test(size=SIZE) as pilot:
-        screen = await main_ready(pilot)
-        groups = await _show_group(pilot, screen, "Pulleys")
+    async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
+        groups = await show_group(pilot, screen, "Pulleys")
         for _ in range(2):
             await pilot.press("down")
             await pilot.pause(0.2)
@@ -170,9 +149,7 @@ async def test_arrows_choose_in_the_export_and_quit_dialogs(bc101_toml):
     """Down in the Export dialog did nothing: Enter then exported the TOML, not the JSON."""
     from tui.screens.dialogs import ConfirmScreen, ExportScreen
 
-    app = ConveyorApp(bc101_toml)
-    async with app.run_test(size=SIZE) as pilot:
-        screen = await main_ready(pilot)
+    async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
         await pilot.press("f8")
         await wait_until(pilot, lambda: isinstance(app.screen, ExportScreen))
         await pilot.press("down")
@@ -181,10 +158,8 @@ async def test_arrows_choose_in_the_export_and_quit_dialogs(bc101_toml):
         assert app.focused.id == "json"
         await pilot.press("escape")
         await wait_until(pilot, lambda: app.screen is screen)
-        await _show_group(pilot, screen, "Belt")
-        w = screen.query_one("#f-belt--speed_m_s", FieldInput)
-        w.focus()
-        await pilot.press("ctrl+a", "ctrl+k", "5")
+        await show_group(pilot, screen, "Belt")
+        await type_into(pilot, screen, "f-belt--speed_m_s", "5")
         await pilot.press("ctrl+q")
         await wait_until(pilot, lambda: isinstance(app.screen, ConfirmScreen))
         first = app.focused
@@ -205,9 +180,7 @@ async def test_the_file_picker_is_usable_at_80x24():
 
     from tui.screens.start import StartScreen
 
-    app = ConveyorApp()
-    async with app.run_test(size=SIZE) as pilot:
-        await wait_until(pilot, lambda: isinstance(app.screen, StartScreen))
+    async with start_screen(SIZE) as (app, pilot):
         await pilot.press("o")
         await wait_until(pilot, lambda: bool(app.screen.query(DirectoryNavigation)))
         await pilot.pause(0.2)
@@ -229,10 +202,7 @@ async def test_checks_tab_lists_the_input_problems_of_a_design_that_never_ran():
     doc = DesignDocument.new()
     n = len(doc.validate().problems)
     assert n > 1
-    app = ConveyorApp()
-    async with app.run_test(size=SIZE) as pilot:
-        from tui.screens.start import StartScreen
-        await wait_until(pilot, lambda: isinstance(app.screen, StartScreen))
+    async with start_screen(SIZE) as (app, pilot):
         await pilot.press("n")
         screen = await main_ready(pilot)
         assert screen.result is None
@@ -243,31 +213,17 @@ async def test_checks_tab_lists_the_input_problems_of_a_design_that_never_ran():
         assert str(table.get_row_at(0)[0]) == "INPUT"
 
 
-def _screen_text(app) -> str:
-    import html
-    import re
-    svg = app.export_screenshot()
-    rows: dict[float, list] = {}
-    for m in re.finditer(r'<text class="[^"]*" x="([\d.]+)" y="([\d.]+)"[^>]*>(.*?)</text>', svg):
-        rows.setdefault(float(m.group(2)), []).append((float(m.group(1)), html.unescape(m.group(3))))
-    return "\n".join("".join(t for _, t in sorted(r)) for _, r in sorted(rows.items())).replace("\xa0", " ")
-
-
 @sync
 async def test_at_80x24_the_verdict_bar_says_the_results_are_of_the_last_valid_design(bc101_toml):
     """The note came last in the bar and was cut off at 80 columns ("results of the last
     valid"), so a screen of stale results looked current."""
-    app = ConveyorApp(bc101_toml)
-    async with app.run_test(size=SIZE) as pilot:
-        screen = await main_ready(pilot)
-        await _show_group(pilot, screen, "Belt")
-        w = screen.query_one("#f-belt--speed_m_s", FieldInput)
-        w.focus()
-        await pilot.press("ctrl+a", "ctrl+k", "6", ".", "x")
+    async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
+        await show_group(pilot, screen, "Belt")
+        await type_into(pilot, screen, "f-belt--speed_m_s", "6.x")
         await wait_until(pilot, lambda: bool(screen.validation and screen.validation.problems)
                          and not screen.computing)
         await pilot.pause(0.3)
-        top = "\n".join(_screen_text(app).splitlines()[:5])
+        top = "\n".join(screen_text(app).splitlines()[:5])
         assert "results of the last valid design" in top.replace("\n", " ")
 
 
@@ -277,11 +233,9 @@ async def test_at_80x24_every_unit_fits_and_no_label_runs_into_its_value(bc101_t
     26-column label) ran straight into its value ('brakingtrue')."""
     from tui.widgets.editor import FieldRow
 
-    app = ConveyorApp(bc101_toml)
-    async with app.run_test(size=SIZE) as pilot:
-        screen = await main_ready(pilot)
+    async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
         for group in ("Belt", "Take-up", "Material"):
-            await _show_group(pilot, screen, group)
+            await show_group(pilot, screen, group)
             for row in screen.query(FieldRow):
                 label = row.query_one(".field-label")
                 if row.spec.unit:
@@ -307,37 +261,26 @@ def test_changed_line_keeps_the_count_of_the_rest_inside_the_width():
 async def test_at_80x24_the_status_line_fits(bc101_toml):
     """'methods: iso5048 (governing iso5048); press ctrl+t to add cema, analytical · 5 ms' and
     'changed: ...; +4 more (Results tab)' were cut at 80 columns (the time, the count)."""
-    app = ConveyorApp(bc101_toml)
-    async with app.run_test(size=SIZE) as pilot:
-        screen = await main_ready(pilot)
+    async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
         status = screen.query_one("#status", Static)
         width = status.content_region.width
         assert " ms · methods: " in str(status.render()) and len(str(status.render())) <= width
-        await _show_group(pilot, screen, "Belt")
-        w = screen.query_one("#f-belt--speed_m_s", FieldInput)
-        w.focus()
-        await pilot.press("ctrl+a", "ctrl+k", "6")
+        await show_group(pilot, screen, "Belt")
+        await type_into(pilot, screen, "f-belt--speed_m_s", "6")
         await main_ready(pilot, runs=2)
         text = str(status.render())
         assert text.startswith("changed: ") and "more (F4)" in text and len(text) <= width
 
 
 @sync
-async def test_plot_tab_under_no_color_does_not_crash(tmp_path, monkeypatch):
+async def test_plot_tab_under_no_color_does_not_crash(copy_sample, monkeypatch):
     """NO_COLOR=1, F7: AttributeError in Textual's monochrome filter (an empty canvas line
     without a style) and the app died; the dynamics plots had the repair, this one did not."""
-    import shutil
-
-    from .conftest import SAMPLES
     monkeypatch.setenv("NO_COLOR", "1")
-    p = tmp_path / "short_horizontal.toml"
-    shutil.copy(SAMPLES / "short_horizontal.toml", p)
-    app = ConveyorApp(p)
-    async with app.run_test(size=SIZE) as pilot:
-        await main_ready(pilot)
+    async with open_design(copy_sample("short_horizontal.toml"), SIZE) as (app, pilot, screen):
         await pilot.press("f7")
         await pilot.pause(0.5)
-        assert "distance along the belt" in _screen_text(app)
+        assert "distance along the belt" in screen_text(app)
     assert app.return_code in (None, 0)
 
 
