@@ -109,14 +109,22 @@ async def type_into(pilot, screen, field_id: str, text: str):
 
 
 def screen_text(app) -> str:
-    """The whole screen as lines of plain text (from the SVG screenshot: what a user sees)."""
+    """The whole screen as lines of plain text, each span in its column (from the SVG
+    screenshot, which leaves out runs of blanks: they are put back from the x positions)."""
     import html
     import re
+    char_width = 20 * 0.61  # rich's export_svg: 20 px line, font aspect ratio 0.61
     svg = app.export_screenshot()
     rows: dict[float, list] = {}
     for m in re.finditer(r'<text class="[^"]*" x="([\d.]+)" y="([\d.]+)"[^>]*>(.*?)</text>', svg):
         rows.setdefault(float(m.group(2)), []).append((float(m.group(1)), html.unescape(m.group(3))))
-    return "\n".join("".join(t for _, t in sorted(r)) for _, r in sorted(rows.items())).replace("\xa0", " ")
+    lines = []
+    for _, spans in sorted(rows.items()):
+        line = ""
+        for x, text in sorted(spans):
+            line = line.ljust(round(x / char_width)) + text
+        lines.append(line.replace("\xa0", " ").rstrip())
+    return "\n".join(lines)
 
 
 def sync(fn):

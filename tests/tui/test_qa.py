@@ -295,3 +295,42 @@ def test_the_maps_colour_scale_leaves_room_for_its_top_label():
             segs = m._scale(24.7, hi, 64, width)
             text = "".join(s.text for s in segs)
             assert text.endswith(f"{hi:,.0f} kN (block maxima)") and len(text) <= width
+
+
+def _help_lists_key(key: str, text: str) -> bool:
+    """Whether the help ``text`` shows ``key`` (a Textual key name) as a key: at the start of
+    a cell, followed by the cell's padding or by ", " and another key."""
+    import re
+    if key.isdigit():  # the dynamics tabs 1..7 are one row
+        return 1 <= int(key) <= 7 and re.search(r"(?:^|\s)1 … 7\s", text) is not None
+    shown = {"question_mark": "?", "escape": "Escape", "enter": "Enter", "delete": "Delete"}.get(key, key)
+    if re.fullmatch(r"f\d+", shown):
+        shown = shown.upper()
+    return re.search(rf"(?:^|(?<=[\s,])){re.escape(shown)}(?=\s{{2,}}|, )", text, re.MULTILINE) is not None
+
+
+@sync
+async def test_at_80x24_the_help_shows_every_key_on_its_first_page(bc101_toml):
+    """The help was a Markdown table with a rule between rows: at 80x24 it showed six keys a
+    page (and wrapped 'ctrl+z,' from 'ctrl+y'). Every key of the app, the main screen, the
+    tables and the dynamics screen must be in sight when it opens; the notes scroll."""
+    from tui.app import ConveyorApp
+    from tui.screens.dialogs import HelpScreen
+    from tui.screens.dynamics import DynamicsScreen
+    from tui.screens.main import MainScreen
+    from tui.widgets.editor import DesignTable
+
+    async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
+        await pilot.press("f1")
+        await wait_until(pilot, lambda: isinstance(app.screen, HelpScreen))
+        await pilot.pause(0.3)
+        box = app.screen.query_one(".help").region
+        lines = screen_text(app).splitlines()[box.y:box.bottom]
+        text = "\n".join(line[box.x:box.right] for line in lines)
+        missing = [b.key for cls in (ConveyorApp, MainScreen, DesignTable, DynamicsScreen) for b in cls.BINDINGS
+                   if not any(_help_lists_key(k, text) for k in b.key.split(","))]
+        assert not missing, f"not in sight at 80x24: {missing}\n{text}"
+        assert "Close (Escape)" not in text
+        await pilot.press("end")  # the notes under the keys, and the button, scroll into sight
+        await pilot.pause(0.2)
+        assert "Close (Escape)" in screen_text(app)

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from rich.console import Group
+from rich.table import Table
 from rich.text import Text
 from textual.app import ComposeResult
 from textual.binding import Binding
@@ -110,32 +112,64 @@ class MessageScreen(Dialog):
         self.dismiss(None)
 
 
-HELP = """\
-# conveyor_calc: terminal UI
+#: The help screen's keys: two columns of (section, rows of (keys, what they do)). One row a
+#: key and no rule between rows, so an 80x24 terminal shows every key on the first page (a
+#: Markdown table showed six a page). ``tests/tui/test_qa.py`` checks that every binding of
+#: the app, the main screen, the tables and the dynamics screen is listed and in sight.
+HELP_KEYS = (
+    (
+        ("Everywhere", (
+            ("F1, ?", "this help"),
+            ("ctrl+p", "palette: actions, theme"),
+            ("ctrl+s", "save"),
+            ("F2", "save as .toml or .xlsx"),
+            ("F8", "export TOML, JSON, PNG"),
+            ("ctrl+z", "undo"),
+            ("ctrl+y", "redo"),
+            ("ctrl+r", "dynamic runs"),
+            ("ctrl+t", "all methods on each edit"),
+            ("ctrl+o", "open another design"),
+            ("ctrl+q", "quit (asks if unsaved)"),
+            ("Escape", "close a dialog, go back"),
+        )),
+        ("Tabs", (
+            ("F3", "Design: the editor"),
+            ("F4", "Results, what changed"),
+            ("F5", "Checks, failing first"),
+            ("F6", "Tensions per station"),
+            ("F7", "Plot along the belt"),
+            ("l", "Results: next load case"),
+            ("+ -, arrows", "a plot: zoom, pan"),
+        )),
+    ),
+    (
+        ("Editor", (
+            ("ctrl+g", "the group list"),
+            ("Tab, Down", "next field"),
+            ("shift+Tab, Up", "previous field"),
+            ("Enter", "open a choice list"),
+        )),
+        ("In a table", (
+            ("Enter", "edit the cell"),
+            ("a", "add a row"),
+            ("x, Delete", "delete the row"),
+            ("c", "duplicate the row"),
+            ("[, ]", "move the row up, down"),
+        )),
+        ("Dynamic runs (ctrl+r)", (
+            ("space", "select a scenario"),
+            ("r", "run the selected ones"),
+            ("c", "cancel the run"),
+            ("a", "select all, none"),
+            ("s", "the station list"),
+            ("1 … 7", "tabs Tension … Checks"),
+            ("f", "Drive: force or slip"),
+            ("Escape", "back to the design"),
+        )),
+    ),
+)
 
-**Keys** (every action is also in the command palette, **ctrl+p**)
-
-| key | action |
-|---|---|
-| F1, ? | this help |
-| ctrl+s | save (TOML keeps its comments; a workbook gets its inputs and fresh result sheets) |
-| F2 | save as (.toml, .xlsx) |
-| F8 | export: TOML, JSON summary, PNG plots |
-| ctrl+z, ctrl+y | undo, redo |
-| ctrl+r | dynamic runs (scenarios) |
-| ctrl+t | all methods side by side on every edit (default: governing method and ISO 5048) |
-| F3 … F7 | tabs: Design, Results, Checks, Tensions, Plot |
-| l | methods side by side: the next load case (Results tab) |
-| ctrl+g | the editor's group list |
-| ctrl+o | open another design (start screen) |
-| ctrl+q | quit (asks when there are unsaved changes) |
-| Tab, shift+Tab | next, previous field |
-| Escape | close a dialog |
-
-**In a table** (profile, pulleys, drives, brakes, scenarios): Enter edits the cell,
-**a** adds a row after the cursor, **x** deletes it, **c** duplicates it, **[** and **]**
-(or ctrl+up/down) move it up and down.
-
+HELP_NOTES = """\
 **Editing**: every change is checked as you type with the same messages as
 `conveyor check`; the static design is recomputed in the background a moment after you stop
 typing. The *Results* tab shows the key numbers of the governing method per load case and
@@ -143,17 +177,40 @@ typing. The *Results* tab shows the key numbers of the governing method per load
 under the title is the **verdict** of the whole design: every check of the governing method,
 the design checks and every dynamic scenario's checks.
 
-A `•` after the file name in the title means unsaved changes.
+**Saving**: a TOML file keeps its comments; a workbook gets its inputs and fresh result
+sheets. A `•` after the file name in the title means unsaved changes.
 """
+
+
+def help_column(sections) -> Group:
+    """One column of the help's keys: a bold heading, then a key a line (the key cells of a
+    column one width, so the actions line up under each other)."""
+    parts = []
+    key_width = max(len(keys) for _, rows in sections for keys, _ in rows)
+    for title, rows in sections:
+        parts.append(Text(title, style="bold underline"))
+        table = Table(box=None, show_header=False, padding=(0, 1, 0, 0), expand=True)
+        table.add_column("key", style="bold", no_wrap=True, width=key_width)
+        table.add_column("what", ratio=1)
+        for keys, what in rows:
+            table.add_row(keys, what)
+        parts.append(table)
+    return Group(*parts)
 
 
 class HelpScreen(Dialog):
     BINDINGS = [Binding("escape,f1,question_mark,q", "dismiss_none", "Close", show=True)]
 
     def compose(self) -> ComposeResult:
-        with VerticalScroll(classes="dialog help", id="help-scroll"):
-            yield Markdown(HELP)
-            yield Button("Close (Escape)", id="close", compact=True)
+        with Vertical(classes="dialog help") as box:
+            # in the border: the keys get every row inside it
+            box.border_title = "Keys · every action is also in the palette (ctrl+p) · Escape closes"
+            with VerticalScroll(id="help-scroll"):
+                with Horizontal(id="help-keys"):
+                    for column in HELP_KEYS:
+                        yield Static(help_column(column), classes="help-column")
+                yield Markdown(HELP_NOTES, id="help-notes")
+                yield Button("Close (Escape)", id="close", compact=True)
 
     def on_mount(self) -> None:
         self.query_one("#help-scroll").focus()  # arrows and PageUp/PageDown scroll it
