@@ -320,3 +320,17 @@ def test_clock_and_remaining_time():
     assert clock(0) == "0:00" and clock(75.4) == "1:15" and clock(3725) == "1:02:05"
     assert remaining_s(10.0, 0.25) == pytest.approx(30.0)  # a quarter took 10 s: 30 s to go
     assert remaining_s(1.0, 0.01) is None
+
+
+@run_async
+async def test_a_take_up_that_did_not_move_is_said_in_words(case, braking_result):
+    """bc101's winch holds during braking: the note said "travel range 0.000 m", which reads
+    as a small travel rounded away; the axis under it read -0.0000."""
+    d, s = case
+    assert braking_result.takeup_travel_range_m == 0.0
+    app = DynApp(d, s, results={"braking": braking_result})
+    async with app.run_test(size=(80, 24)) as pilot:
+        await pilot.press("3")
+        await pilot.pause()
+        note = str(app.screen.query_one("#dyn-note-takeup").render())
+        assert note.startswith("the take-up did not move (allowed") and "0.000" not in note

@@ -334,3 +334,54 @@ async def test_at_80x24_the_help_shows_every_key_on_its_first_page(bc101_toml):
         await pilot.press("end")  # the notes under the keys, and the button, scroll into sight
         await pilot.pause(0.2)
         assert "Close (Escape)" in screen_text(app)
+
+
+def _y_labels(app) -> list[str]:
+    """The y-axis tick labels of a plot at the screen's left edge (its 8-column margin)."""
+    labels = [line[:8].strip() for line in screen_text(app).splitlines()]
+    out = []
+    for label in labels:
+        try:
+            float(label.replace(",", ""))
+        except ValueError:
+            continue
+        out.append(label)
+    return out
+
+
+@sync
+async def test_a_flat_signal_gets_a_range_and_no_axis_reads_negative_zero():
+    """BC101 braking, Take-up tab: the winch holds, the travel is 0 all along, and the axis read
+    0.00000, 0.00000, 0.00000, -0.0000, -0.0000 (textual-plot's +-1e-6 round a flat line)."""
+    import re
+
+    import numpy as np
+    from textual.app import App
+
+    from tui.widgets.dyn_plot import DynPlot, Series
+
+    class One(App):
+        def compose(self):
+            yield DynPlot()
+
+    t = np.linspace(0.0, 60.0, 301)
+    for flat, near in ((0.0, 1.0), (483.0, 48.3)):
+        app = One()
+        async with app.run_test(size=(56, 20)) as pilot:
+            plot = app.query_one(DynPlot)
+            plot.show([Series("travel", t, np.full_like(t, flat))], "time (s)", "travel m")
+            await pilot.pause()
+            labels = _y_labels(app)
+            assert len(labels) >= 3 and len(set(labels)) == len(labels), labels
+            assert not [x for x in labels if re.fullmatch(r"-0(\.0*)?", x)], labels
+            values = [float(x.replace(",", "")) for x in labels]
+            assert min(values) <= flat - near / 2 and max(values) >= flat + near / 2, labels
+
+
+def test_axis_ticks_a_rounding_error_below_zero_is_zero():
+    from tui.widgets.dyn_plot import AxisTicks, flat_limits, no_negative_zero
+    assert AxisTicks().get_labels_for_ticks([-1e-17, 0.5, 1.0]) == ["0.0", "0.5", "1.0"]
+    assert no_negative_zero("-0") == "0" and no_negative_zero("-0.5") == "-0.5" and no_negative_zero("-") == "-"
+    assert flat_limits([[1.0, 2.0]]) == (None, None)  # a signal that varies keeps textual-plot's scaling
+    assert flat_limits([[4.0, 4.0]], (0.0, None)) == (0.0, None)  # 0..4 is a range
+    assert flat_limits([[0.0, 0.0]], (0.0, None)) == (0.0, 1.0)

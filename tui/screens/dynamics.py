@@ -290,8 +290,10 @@ class DynamicsScreen(Screen):
         allowed = getattr(self.design.takeup, "travel_m", None)
         allow = f" (allowed {allowed:g} m)" if allowed is not None else ""
         tt = res.takeup_tension_N / 1e3
+        travel = (f"travel range {res.takeup_travel_range_m:.3f} m" if res.takeup_travel_range_m > 0
+                  else "the take-up did not move")  # "0.000 m" read as a rounded small travel
         self.query_one("#dyn-note-takeup", Static).update(
-            f"travel range {res.takeup_travel_range_m:.3f} m{allow}; take-up tension "
+            f"{travel}{allow}; take-up tension "
             f"{tt.min():,.0f} to {tt.max():,.0f} kN ({self.design.takeup.type})")
 
     def _draw_drives(self, res) -> None:

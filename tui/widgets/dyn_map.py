@@ -16,6 +16,8 @@ from textual.geometry import Size
 from textual.strip import Strip
 from textual.widget import Widget
 
+from .dyn_plot import no_negative_zero
+
 SHADES = " ·░▒▓█"
 # cold to hot; chosen so that the luminance rises monotonically (still ordered in greyscale)
 _RAMP = [(22, 32, 96), (33, 84, 160), (32, 140, 170), (70, 180, 120), (180, 200, 60), (240, 160, 40),
@@ -162,7 +164,7 @@ class DynTensionMap(Widget):
         return Strip.blank(width, Style.null())
 
     def _scale(self, lo: float, hi: float, n: int, width: int) -> list[Segment]:
-        head = f"{lo:,.0f} kN ".rjust(LEFT_AXIS + 4)
+        head = f"{no_negative_zero(f'{lo:,.0f}')} kN ".rjust(LEFT_AXIS + 4)  # a slack belt's -0.3 kN: "0"
         tail = f" {hi:,.0f} kN (block maxima)"
         segs = [Segment(head, Style.null())]
         if self.shade:

@@ -19,6 +19,7 @@ from textual.containers import Grid
 from textual.strip import Strip
 from textual_hires_canvas import Canvas
 from textual_plot import HiResMode, PlotWidget
+from textual_plot.axis_formatter import NumericAxisFormatter
 from textual_plot.plot_widget import Legend
 
 PALETTE = ("dodger_blue1", "dark_orange", "green3", "red1", "magenta", "cyan3", "gold3", "purple", "grey62",
@@ -60,6 +61,48 @@ def min_max_decimate(x: np.ndarray, y: np.ndarray, bins: int) -> tuple[np.ndarra
     return x[idx], y[idx]
 
 
+def no_negative_zero(label: str) -> str:
+    """``-0.0000`` -> ``0.0000``: a tick or value that rounds to zero has no sign."""
+    if label.startswith("-"):
+        try:
+            if float(label.replace(",", "")) == 0:
+                return label[1:]
+        except ValueError:
+            pass
+    return label
+
+
+class AxisTicks(NumericAxisFormatter):
+    """textual-plot's nice ticks, without a negative zero: a tick a rounding error below zero
+    was labelled ``-0.0000`` (the take-up travel of a held winch)."""
+
+    def get_labels_for_ticks(self, ticks) -> list[str]:
+        return [no_negative_zero(label) for label in super().get_labels_for_ticks(ticks)]
+
+
+#: below this spread (relative to the values' size, at least 1) a signal is flat
+FLAT = 1e-9
+
+
+def flat_limits(ys: list[np.ndarray], ylimits: tuple[float | None, float | None] = (None, None)
+                ) -> tuple[float | None, float | None]:
+    """The y limits for the values ``ys``: unchanged when they vary, else a range round the
+    one value (+-10 % of it, +-1 round zero) in place of textual-plot's +-1e-6, whose ticks
+    read ``0.0000``/``-0.0000`` for a take-up that never moved. Given limits are kept."""
+    lo, hi = ylimits
+    finite = [y[np.isfinite(y)] for y in (np.asarray(v, float) for v in ys)]
+    finite = [y for y in finite if y.size]
+    if not finite or (lo is not None and hi is not None):
+        return ylimits
+    y_min = lo if lo is not None else min(float(y.min()) for y in finite)
+    y_max = hi if hi is not None else max(float(y.max()) for y in finite)
+    size = max(abs(y_min), abs(y_max))
+    if y_max - y_min > FLAT * max(size, 1.0):
+        return ylimits
+    half = 0.1 * size if size > 0 else 1.0
+    return (lo if lo is not None else y_min - half, hi if hi is not None else y_max + half)
+
+
 class _StyledCanvas(Canvas):
     """textual-hires-canvas returns a segment without a style for an empty line, which
     Textual's monochrome filter (``NO_COLOR``) cannot take (AttributeError): give it the null
@@ -90,6 +133,8 @@ class DynPlot(PlotWidget):
         super().__init__(id=id, classes=classes, allow_pan_and_zoom=True)
         self._shade = shade
         self._xlabel_room = xlabel  # a row under the ticks for the x-axis label
+        self.set_x_formatter(AxisTicks())
+        self.set_y_formatter(AxisTicks())
 
     def compose(self) -> ComposeResult:
         # as PlotWidget.compose, with canvases that survive NO_COLOR
@@ -136,5 +181,6 @@ class DynPlot(PlotWidget):
             self.add_v_line(x_ref, line_style="grey50", label=label)
         self.set_xlabel(xlabel)
         self.set_ylabel(ylabel)
-        self.set_ylimits(*ylimits)
+        drawn = [s.y for s in series if len(s.x)] + ([np.array([y for y, _ in hlines])] if xs and hlines else [])
+        self.set_ylimits(*flat_limits(drawn, ylimits))
         self.set_xlimits(None, None)

@@ -9,7 +9,7 @@ from textual.containers import Grid
 from textual_plot import HiResMode, PlotWidget
 from textual_plot.plot_widget import Legend
 
-from .dyn_plot import StyledCanvas
+from .dyn_plot import AxisTicks, StyledCanvas
 
 from .results import LOAD_CASE_SHORT
 
@@ -38,6 +38,11 @@ class TensionPlot(PlotWidget):
             yield StyledCanvas(1, 1, id="plot")
             yield StyledCanvas(1, 1, id="margin-bottom")
         yield Legend(id="legend")
+
+    def __init__(self, *args: Any, **kw: Any) -> None:
+        super().__init__(*args, **kw)
+        self.set_x_formatter(AxisTicks())  # no "-0" on an axis
+        self.set_y_formatter(AxisTicks())
 
     def show(self, result: Any) -> None:
         self.clear()
