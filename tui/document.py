@@ -76,6 +76,25 @@ def show_value(value: Any) -> str:
     return str(value)
 
 
+def default_text(spec: FieldSpec) -> str | None:
+    """A field's default as the editor shows it (``1490``), from its SPEC row; None for a
+    required field and for one without a default (an empty name is no default to show)."""
+    if spec.required or spec.default in (None, ""):
+        return None
+    return show_value(spec.default)
+
+
+def empty_means(spec: FieldSpec) -> str:
+    """What leaving a field empty does, in words, from its SPEC row: a required field cannot
+    be empty; only a field with a default says what the default is."""
+    if spec.required:
+        return "required: it cannot be empty"
+    default = default_text(spec)
+    if default is None:
+        return "empty: not given (optional)"
+    return f"empty: the default, {default}" + (f" {spec.unit}" if spec.unit else "")
+
+
 def _section(mapping: dict, dotted: str, create: bool = False) -> Any:
     cur: Any = mapping
     for part in dotted.split("."):

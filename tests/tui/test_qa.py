@@ -385,3 +385,43 @@ def test_axis_ticks_a_rounding_error_below_zero_is_zero():
     assert flat_limits([[1.0, 2.0]]) == (None, None)  # a signal that varies keeps textual-plot's scaling
     assert flat_limits([[4.0, 4.0]], (0.0, None)) == (0.0, None)  # 0..4 is a range
     assert flat_limits([[0.0, 0.0]], (0.0, None)) == (0.0, 1.0)
+
+
+@sync
+async def test_the_cell_dialog_says_required_or_the_default_from_the_spec_row(bc101_toml):
+    """The cell dialog said "empty: the field's default" for every field, also for a required
+    one (a profile point's chainage has no default)."""
+    from tui.screens.dialogs import EditCellScreen
+    from tui.widgets.editor import DesignTable
+
+    async def hint(group, table_id, key):
+        await show_group(pilot, screen, group, enter=True)
+        table = screen.query_one(table_id, DesignTable)
+        table.focus()
+        table.move_cursor(row=0, column=[s.key for s in table.specs].index(key))
+        await pilot.press("enter")
+        await wait_until(pilot, lambda: isinstance(app.screen, EditCellScreen))
+        await pilot.pause()
+        text = " ".join(str(w.render()) for w in app.screen.query(Static))
+        await pilot.press("escape")
+        await wait_until(pilot, lambda: app.screen is screen)
+        return text
+
+    async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
+        required = await hint("Profile", "#t-profile", "chainage_m")
+        assert "required: it cannot be empty" in required and "default" not in required
+        with_default = await hint("Drives", "#t-drives", "motor_speed_rpm")
+        assert "empty: the default, 1490 rpm" in with_default
+        optional = await hint("Pulleys", "#t-pulleys", "mass_kg")
+        assert "empty: not given (optional)" in optional and "the default," not in optional
+
+
+def test_an_empty_name_is_no_default_to_show():
+    """A profile point's name defaults to '': the help line said "empty = default ."."""
+    from conveyor_calc.workbook.layout import BLOCKS
+    from tui.document import editable_specs
+    from tui.widgets.editor import field_help
+
+    block = next(b for b in BLOCKS if b.path == "profile")
+    spec = next(s for s in editable_specs(block) if s.key == "name")
+    assert spec.default == "" and "default" not in field_help(block, spec, 0)

@@ -13,7 +13,7 @@ from textual.widgets import Button, Input, Label, Markdown, Static
 
 from conveyor_calc.model.schema import FieldSpec
 
-from ..document import parse_text
+from ..document import empty_means, parse_text
 
 
 class Dialog(ModalScreen):
@@ -68,7 +68,8 @@ class EditCellScreen(Dialog):
             yield Static(self.help_text, classes="dialog-text")
             yield Input(self.value, id="cell-input", placeholder=self.spec.expected())
             yield Static("", id="cell-msg")
-            yield Static("Enter: keep · Escape: cancel · empty: the field's default", classes="dim")
+            # from the field's SPEC row: a required field has no default to fall back on
+            yield Static(f"Enter: keep · Escape: cancel · {empty_means(self.spec)}", id="cell-hint", classes="dim")
 
     def on_mount(self) -> None:
         self.query_one(Input).focus()

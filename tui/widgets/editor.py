@@ -24,13 +24,14 @@ from textual.widgets.option_list import Option
 from conveyor_calc.model.schema import BOOL, CHOICE, FieldSpec
 from conveyor_calc.workbook.layout import Block
 
-from ..document import DesignDocument, editable_specs, groups, show_value
+from ..document import DesignDocument, default_text, editable_specs, groups, show_value
 
 
 def field_help(block: Block, spec: FieldSpec, row: int | None = None) -> str:
     where = f"{block.path}[{row}].{spec.key}" if row is not None else f"{block.path}.{spec.key}"
     unit = f" ({spec.unit})" if spec.unit else ""
-    default = "" if spec.default is None or spec.required else f"; empty = default {show_value(spec.default)}"
+    shown = default_text(spec)  # an empty name's default '' read "empty = default ."
+    default = f"; empty = default {shown}" if shown is not None else ""
     req = "required" if spec.required else "optional"
     return f"{where} — {spec.title}{unit}, {req}: expected {spec.expected()}{default}. {spec.help}".strip()
 
@@ -94,8 +95,9 @@ class FieldSelect(Select):
 
 
 def _placeholder(spec: FieldSpec) -> str:
-    if spec.default not in (None, "") and not spec.required:
-        return f"default {show_value(spec.default)}"
+    default = default_text(spec)
+    if default is not None:
+        return f"default {default}"
     return "required" if spec.required else ""
 
 
