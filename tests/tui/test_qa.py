@@ -425,3 +425,41 @@ def test_an_empty_name_is_no_default_to_show():
     block = next(b for b in BLOCKS if b.path == "profile")
     spec = next(s for s in editable_specs(block) if s.key == "name")
     assert spec.default == "" and "default" not in field_help(block, spec, 0)
+
+
+@sync
+async def test_at_80x24_the_description_wraps_and_all_of_it_can_be_edited(bc101_toml):
+    """The Description was a 25-column input: at 80 columns "Face conveyor, Clermont I" and
+    the rest out of sight."""
+    desc = "Face conveyor, Clermont IPCC, stage 3B (Beavers, Morrison & Rea case study)"
+    async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
+        w = screen.query_one("#f-conveyor--description")
+        r = w.region
+        lines = screen_text(app).splitlines()[r.y:r.bottom]
+        assert " ".join(" ".join(line[r.x:r.right] for line in lines).split()) == desc
+        # Up and Down go from field to field through it, as through an input
+        checker = screen.query_one("#f-conveyor--checker")
+        checker.focus()
+        await pilot.press("down")
+        assert app.focused is w
+        await pilot.press("up")
+        assert app.focused is checker
+        # edit its end, Enter goes on to the next field, the design's undo takes the edit back
+        w.focus()
+        w.move_cursor(w.document.end)
+        await pilot.press(*list(" rev B"))
+        assert screen.doc.value("conveyor", "description") == desc + " rev B"
+        await pilot.press("enter")
+        assert app.focused is screen.query_one("#f-conveyor--client")
+        assert screen.doc.value("conveyor", "description") == desc + " rev B"  # no line break
+        await pilot.press("ctrl+z")
+        await pilot.pause()
+        assert screen.doc.value("conveyor", "description") == desc
+        assert w.text == desc
+        # a pasted line break is a space: the value stays one line
+        from textual import events
+        w.focus()
+        w.move_cursor(w.document.end)
+        app.post_message(events.Paste("\nrev C\n"))  # as from the terminal: to the focused field
+        await pilot.pause()
+        assert screen.doc.value("conveyor", "description") == desc + " rev C"  # the line break at the end: gone

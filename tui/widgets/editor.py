@@ -12,16 +12,16 @@ import re
 from typing import Any
 
 from rich.text import Text
-from textual import on
+from textual import events, on
 from textual.app import ComposeResult
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical, VerticalScroll
 from textual.message import Message
 from textual.widget import Widget
-from textual.widgets import DataTable, Input, Label, OptionList, Select, Static
+from textual.widgets import DataTable, Input, Label, OptionList, Select, Static, TextArea
 from textual.widgets.option_list import Option
 
-from conveyor_calc.model.schema import BOOL, CHOICE, FieldSpec
+from conveyor_calc.model.schema import BOOL, CHOICE, TEXT, FieldSpec
 from conveyor_calc.workbook.layout import Block
 
 from ..document import DesignDocument, default_text, editable_specs, groups, show_value
@@ -94,6 +94,58 @@ class FieldSelect(Select):
         self.post_message(FieldHelp(field_help(self.block, self.spec)))
 
 
+#: TextArea's keys a text field gives up to the screen: F6/F7 (tabs, not select line/all),
+#: ctrl+z/ctrl+y (the design's undo, as in every other field), Up/Down (FieldText's own)
+_SCREEN_KEYS = {"f6", "f7", "ctrl+z,super+z", "ctrl+y,super+y", "up", "down"}
+
+
+class FieldText(TextArea, inherit_bindings=False):
+    """A text field (description, comments, names): it wraps, so all of a long text can be
+    read and edited at 80 columns (an input showed 25 columns of it). One paragraph, as the
+    TOML string and the workbook cell are: Enter goes to the next field and a pasted line
+    break becomes a space. Up on its first row and Down on its last move between fields, as
+    in an input."""
+
+    BINDINGS = [b for b in TextArea.BINDINGS if not (isinstance(b, Binding) and b.key in _SCREEN_KEYS)] + [
+        Binding("up", "up_or_previous", "Previous field", show=False),
+        Binding("down", "down_or_next", "Next field", show=False),
+    ]
+
+    def __init__(self, block: Block, spec: FieldSpec, value: str, **kw: Any) -> None:
+        super().__init__(value, soft_wrap=True, compact=True, tab_behavior="focus", show_line_numbers=False,
+                         highlight_cursor_line=False, placeholder=_placeholder(spec), **kw)
+        self.block, self.spec = block, spec
+
+    def on_focus(self) -> None:
+        self.post_message(FieldHelp(field_help(self.block, self.spec)))
+        self.post_message(FieldFocused())
+
+    def _on_key(self, event: events.Key) -> None:
+        if event.key == "enter":  # no line break in a one-line value: on to the next field
+            event.stop()
+            event.prevent_default()
+            self.screen.focus_next()
+
+    def _on_paste(self, event: events.Paste) -> None:
+        one_line = re.sub(r"\s*[\r\n]+\s*", " ", event.text)
+        if one_line != event.text:
+            event.prevent_default()  # TextArea's own paste would keep the line breaks
+            if not self.read_only:
+                self.move_cursor(self.replace(one_line, *self.selection).end_location)
+
+    def action_up_or_previous(self) -> None:
+        if self.navigator.is_first_wrapped_line(self.cursor_location):
+            self.screen.focus_previous()
+        else:
+            self.action_cursor_up()
+
+    def action_down_or_next(self) -> None:
+        if self.navigator.is_last_wrapped_line(self.cursor_location):
+            self.screen.focus_next()
+        else:
+            self.action_cursor_down()
+
+
 def _placeholder(spec: FieldSpec) -> str:
     default = default_text(spec)
     if default is not None:
@@ -115,11 +167,15 @@ class FieldRow(Vertical):
 
     def compose(self) -> ComposeResult:
         value = self.doc.value(self.block.path, self.spec.key)
-        with Horizontal(classes="field-line"):
+        text = self.spec.kind == TEXT
+        with Horizontal(classes="field-line -text" if text else "field-line"):
             yield Label(self.spec.title, classes="field-label")
             # a field without a unit (names, text, choices) gets the unit's columns too
             cls = "field-value" if self.spec.unit else "field-value -wide"
-            if self.spec.kind in (CHOICE, BOOL):
+            if text:  # the rest of the line, wrapped
+                yield FieldText(self.block, self.spec, show_value(value), id=_field_id(self.block, self.spec),
+                                classes="field-value -text")
+            elif self.spec.kind in (CHOICE, BOOL):
                 yield FieldSelect(self.block, self.spec, value, id=_field_id(self.block, self.spec), classes=cls)
             else:
                 yield FieldInput(self.block, self.spec, show_value(value), id=_field_id(self.block, self.spec),
@@ -131,7 +187,12 @@ class FieldRow(Vertical):
     def refresh_value(self) -> None:
         value = self.doc.value(self.block.path, self.spec.key)
         w = self.query_one(".field-value")
-        if isinstance(w, Input):
+        if isinstance(w, TextArea):
+            text = show_value(value)
+            if w.text != text:
+                with w.prevent(TextArea.Changed):
+                    w.load_text(text)
+        elif isinstance(w, Input):
             text = show_value(value)
             if w.value != text:
                 with w.prevent(Input.Changed):
@@ -320,7 +381,7 @@ class Editor(Widget):
     @on(OptionList.OptionSelected, "#groups")
     async def _group_selected(self, event: OptionList.OptionSelected) -> None:
         await self.show_group(event.option_index)
-        first = self.query("#form Input, #form Select, #form DataTable")
+        first = self.query("#form Input, #form TextArea, #form Select, #form DataTable")
         if first:
             first.first().focus()
 
@@ -358,6 +419,13 @@ class Editor(Widget):
         w = event.input
         assert isinstance(w, FieldInput)
         if self.doc.set_text(w.block.path, w.spec.key, event.value, coalesce=True):
+            self.post_message(DesignEdited(f"{w.block.path}.{w.spec.key}", typing=True))
+
+    @on(TextArea.Changed, "FieldText")
+    def _text_changed(self, event: TextArea.Changed) -> None:
+        w = event.text_area
+        assert isinstance(w, FieldText)
+        if self.doc.set_text(w.block.path, w.spec.key, w.text, coalesce=True):
             self.post_message(DesignEdited(f"{w.block.path}.{w.spec.key}", typing=True))
 
     @on(Select.Changed, "FieldSelect")
