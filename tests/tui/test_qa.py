@@ -455,7 +455,7 @@ async def test_at_80x24_the_description_wraps_and_all_of_it_can_be_edited(bc101_
         await pilot.press("ctrl+z")
         await pilot.pause()
         assert screen.doc.value("conveyor", "description") == desc
-        assert w.text == desc
+        assert w.text == desc and screen.doc.can_redo  # the design's undo, not the text area's own
         # a pasted line break is a space: the value stays one line
         from textual import events
         w.focus()
@@ -463,3 +463,5 @@ async def test_at_80x24_the_description_wraps_and_all_of_it_can_be_edited(bc101_
         app.post_message(events.Paste("\nrev C\n"))  # as from the terminal: to the focused field
         await pilot.pause()
         assert screen.doc.value("conveyor", "description") == desc + " rev C"  # the line break at the end: gone
+        await pilot.press("f6")  # a tab key, not the text area's "select line"
+        assert screen.query_one("#tabs").active == "tensions"
