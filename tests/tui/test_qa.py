@@ -465,3 +465,24 @@ async def test_at_80x24_the_description_wraps_and_all_of_it_can_be_edited(bc101_
         assert screen.doc.value("conveyor", "description") == desc + " rev C"  # the line break at the end: gone
         await pilot.press("f6")  # a tab key, not the text area's "select line"
         assert screen.query_one("#tabs").active == "tensions"
+
+
+@sync
+async def test_at_80x24_a_long_field_help_is_shown_whole_and_its_field_stays_in_sight(bc101_toml):
+    """The line under the form was two rows: a third of the fields' help was cut at 80 columns
+    (the surcharge angle's ended "(area b^2 tan theta / 6")."""
+    from tui.widgets.editor import field_help
+
+    async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
+        await show_group(pilot, screen, "Material")
+        row = next(r for r in screen.query("FieldRow") if r.path == "material.surcharge_angle_deg")
+        w = row.query_one(".field-value")
+        w.focus()
+        await pilot.pause(0.2)
+        whole = field_help(row.block, row.spec)
+        assert len(whole) > 2 * 78
+        box = screen.query_one("#field-help").region
+        lines = screen_text(app).splitlines()[box.y:box.bottom]
+        assert " ".join(" ".join(line[box.x:box.right] for line in lines).split()) == " ".join(whole.split())
+        form = screen.query_one("#form").region
+        assert form.contains_region(w.region)

@@ -442,6 +442,10 @@ class Editor(Widget):
     def _help(self, event: FieldHelp) -> None:
         event.stop()
         self.query_one("#field-help", Static).update(Text(event.text))
+        # a longer help takes rows from the form: keep the field it is about in sight
+        focused = self.app.focused
+        if focused is not None and self in focused.ancestors:
+            self.call_after_refresh(focused.scroll_visible, animate=False)
 
     # -- problems ---------------------------------------------------------------------------------
     def problem_text(self, path: str) -> str:
