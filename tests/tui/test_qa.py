@@ -486,3 +486,17 @@ async def test_at_80x24_a_long_field_help_is_shown_whole_and_its_field_stays_in_
         assert " ".join(" ".join(line[box.x:box.right] for line in lines).split()) == " ".join(whole.split())
         form = screen.query_one("#form").region
         assert form.contains_region(w.region)
+
+
+@sync
+async def test_f3_goes_back_to_the_field_last_edited(bc101_toml):
+    """Edit a field, F4 to see what changed, F3 back: the focus was on the group list, seven
+    Downs away from the field."""
+    async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
+        await show_group(pilot, screen, "Belt")
+        w = await type_into(pilot, screen, "f-belt--speed_m_s", "6")
+        await main_ready(pilot, runs=2)
+        await pilot.press("f4")
+        assert app.focused is screen.query_one("#results-scroll")
+        await pilot.press("f3")
+        assert app.focused is w

@@ -10,7 +10,7 @@ from typing import Any
 
 from rich.console import Group
 from rich.text import Text
-from textual import on, work
+from textual import events, on, work
 from textual.app import ComposeResult
 from textual.binding import Binding
 from textual.message import Message
@@ -102,6 +102,7 @@ class MainScreen(Screen):
         self._typing_path: str | None = None
         self._changes: list = []
         self._flips: list = []
+        self._design_focus: Any = None  # the editor's widget that had the focus last
 
     # -- layout -------------------------------------------------------------------------------------
     def compose(self) -> ComposeResult:
@@ -144,7 +145,20 @@ class MainScreen(Screen):
 
     def action_tab(self, name: str) -> None:
         self.query_one(TabbedContent).active = name
-        self.query_one(self.TAB_FOCUS[name]).focus()
+        self._focus_tab(name)
+
+    def _focus_tab(self, name: str) -> None:
+        """Focus what the tab shows; back on the Design tab, the field last edited (F4 to look
+        at the results and F3 back put the focus on the group list, far from that field)."""
+        last = self._design_focus
+        if name == "design" and last is not None and last.is_attached and last.display:
+            last.focus()
+        else:
+            self.query_one(self.TAB_FOCUS[name]).focus()
+
+    def on_descendant_focus(self, event: events.DescendantFocus) -> None:
+        if any(a.id == "editor" for a in event.widget.ancestors):
+            self._design_focus = event.widget
 
     @on(TabbedContent.TabActivated)
     def _tab_activated(self, event: TabbedContent.TabActivated) -> None:
@@ -153,7 +167,7 @@ class MainScreen(Screen):
         pane = event.pane
         if name in self.TAB_FOCUS and (focused is None or pane not in focused.ancestors_with_self):
             if not isinstance(focused, Tabs):
-                self.query_one(self.TAB_FOCUS[name]).focus()
+                self._focus_tab(name)
 
     # -- edits -> recompute ----------------------------------------------------------------------------
     @on(FieldFocused)
