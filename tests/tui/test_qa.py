@@ -2,25 +2,14 @@
 
 from __future__ import annotations
 
-from textual.widgets import OptionList, Static
+from textual.widgets import Static
 
-from tui.app import ConveyorApp
 from tui.document import same_value
-from tui.widgets.editor import FieldInput, FieldSelect
+from tui.widgets.editor import FieldSelect
 
-from .conftest import main_ready, sync, wait_until
+from .conftest import main_ready, open_design, screen_text, show_group, start_screen, sync, type_into, wait_until
 
 SIZE = (80, 24)
-
-
-async def _show_group(pilot, screen, name):
-    groups = screen.query_one("#groups", OptionList)
-    index = next(i for i in range(groups.option_count) if groups.get_option_at_index(i).id == name)
-    groups.focus()
-    groups.highlighted = index
-    await wait_until(pilot, lambda: screen.query_one("#editor")._shown == index)
-    await pilot.pause()
-    return groups
 
 
 def test_an_int_and_a_float_of_equal_value_are_the_same_input():
@@ -35,15 +24,11 @@ async def test_looking_at_a_group_is_no_edit_and_saving_keeps_the_files_3_0(bc10
     ``3``; showing it made an undo step and a save rewrote the line as ``spacing_m = 3``."""
     line = "spacing_m = 3.0                  # ASSUMED"
     assert line in bc101_toml.read_text(encoding="utf-8")
-    app = ConveyorApp(bc101_toml)
-    async with app.run_test(size=SIZE) as pilot:
-        screen = await main_ready(pilot)
-        await _show_group(pilot, screen, "Idlers")
+    async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
+        await show_group(pilot, screen, "Idlers")
         assert not screen.doc.can_undo
-        await _show_group(pilot, screen, "Material")
-        w = screen.query_one("#f-material--bulk_density_t_m3", FieldInput)
-        w.focus()
-        await pilot.press("ctrl+a", "ctrl+k", "1", ".", "9")
+        await show_group(pilot, screen, "Material")
+        await type_into(pilot, screen, "f-material--bulk_density_t_m3", "1.9")
         await pilot.press("ctrl+s")
         await wait_until(pilot, lambda: not screen.doc.dirty)
     assert line in bc101_toml.read_text(encoding="utf-8")
@@ -52,10 +37,8 @@ async def test_looking_at_a_group_is_no_edit_and_saving_keeps_the_files_3_0(bc10
 @sync
 async def test_tab_from_the_group_list_lands_on_the_first_field(bc101_toml):
     """The form's scroll container took the focus first: one Tab showed nothing focused."""
-    app = ConveyorApp(bc101_toml)
-    async with app.run_test(size=SIZE) as pilot:
-        screen = await main_ready(pilot)
-        await _show_group(pilot, screen, "Belt")
+    async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
+        await show_group(pilot, screen, "Belt")
         await pilot.press("tab")
         await pilot.pause()
         assert app.focused is screen.query_one("#f-belt--width_mm")
@@ -64,10 +47,8 @@ async def test_tab_from_the_group_list_lands_on_the_first_field(bc101_toml):
 @sync
 async def test_down_on_a_choice_moves_to_the_next_field_and_enter_opens_it(bc101_toml):
     """Down on a Select opened its list: Up/Down through the fields got stuck there."""
-    app = ConveyorApp(bc101_toml)
-    async with app.run_test(size=SIZE) as pilot:
-        screen = await main_ready(pilot)
-        await _show_group(pilot, screen, "Belt")
+    async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
+        await show_group(pilot, screen, "Belt")
         sel = screen.query_one("#f-belt--type", FieldSelect)
         sel.focus()
         await pilot.press("down")
@@ -86,10 +67,8 @@ async def test_down_on_a_choice_moves_to_the_next_field_and_enter_opens_it(bc101
 async def test_passing_over_a_group_with_a_table_leaves_no_help_of_that_table(bc101_toml):
     """Arrowing down the group list past "Drives and brakes" left the brakes table's help
     (``brakes[0].name``) under the Take-up fields."""
-    app = ConveyorApp(bc101_toml)
-    async with app.run_test(size=SIZE) as pilot:
-        screen = await main_ready(pilot)
-        groups = await _show_group(pilot, screen, "Pulleys")
+    async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
+        groups = await show_group(pilot, screen, "Pulleys")
         for _ in range(2):
             await pilot.press("down")
             await pilot.pause(0.2)
@@ -170,9 +149,7 @@ async def test_arrows_choose_in_the_export_and_quit_dialogs(bc101_toml):
     """Down in the Export dialog did nothing: Enter then exported the TOML, not the JSON."""
     from tui.screens.dialogs import ConfirmScreen, ExportScreen
 
-    app = ConveyorApp(bc101_toml)
-    async with app.run_test(size=SIZE) as pilot:
-        screen = await main_ready(pilot)
+    async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
         await pilot.press("f8")
         await wait_until(pilot, lambda: isinstance(app.screen, ExportScreen))
         await pilot.press("down")
@@ -181,10 +158,8 @@ async def test_arrows_choose_in_the_export_and_quit_dialogs(bc101_toml):
         assert app.focused.id == "json"
         await pilot.press("escape")
         await wait_until(pilot, lambda: app.screen is screen)
-        await _show_group(pilot, screen, "Belt")
-        w = screen.query_one("#f-belt--speed_m_s", FieldInput)
-        w.focus()
-        await pilot.press("ctrl+a", "ctrl+k", "5")
+        await show_group(pilot, screen, "Belt")
+        await type_into(pilot, screen, "f-belt--speed_m_s", "5")
         await pilot.press("ctrl+q")
         await wait_until(pilot, lambda: isinstance(app.screen, ConfirmScreen))
         first = app.focused
@@ -205,9 +180,7 @@ async def test_the_file_picker_is_usable_at_80x24():
 
     from tui.screens.start import StartScreen
 
-    app = ConveyorApp()
-    async with app.run_test(size=SIZE) as pilot:
-        await wait_until(pilot, lambda: isinstance(app.screen, StartScreen))
+    async with start_screen(SIZE) as (app, pilot):
         await pilot.press("o")
         await wait_until(pilot, lambda: bool(app.screen.query(DirectoryNavigation)))
         await pilot.pause(0.2)
@@ -229,10 +202,7 @@ async def test_checks_tab_lists_the_input_problems_of_a_design_that_never_ran():
     doc = DesignDocument.new()
     n = len(doc.validate().problems)
     assert n > 1
-    app = ConveyorApp()
-    async with app.run_test(size=SIZE) as pilot:
-        from tui.screens.start import StartScreen
-        await wait_until(pilot, lambda: isinstance(app.screen, StartScreen))
+    async with start_screen(SIZE) as (app, pilot):
         await pilot.press("n")
         screen = await main_ready(pilot)
         assert screen.result is None
@@ -243,31 +213,17 @@ async def test_checks_tab_lists_the_input_problems_of_a_design_that_never_ran():
         assert str(table.get_row_at(0)[0]) == "INPUT"
 
 
-def _screen_text(app) -> str:
-    import html
-    import re
-    svg = app.export_screenshot()
-    rows: dict[float, list] = {}
-    for m in re.finditer(r'<text class="[^"]*" x="([\d.]+)" y="([\d.]+)"[^>]*>(.*?)</text>', svg):
-        rows.setdefault(float(m.group(2)), []).append((float(m.group(1)), html.unescape(m.group(3))))
-    return "\n".join("".join(t for _, t in sorted(r)) for _, r in sorted(rows.items())).replace("\xa0", " ")
-
-
 @sync
 async def test_at_80x24_the_verdict_bar_says_the_results_are_of_the_last_valid_design(bc101_toml):
     """The note came last in the bar and was cut off at 80 columns ("results of the last
     valid"), so a screen of stale results looked current."""
-    app = ConveyorApp(bc101_toml)
-    async with app.run_test(size=SIZE) as pilot:
-        screen = await main_ready(pilot)
-        await _show_group(pilot, screen, "Belt")
-        w = screen.query_one("#f-belt--speed_m_s", FieldInput)
-        w.focus()
-        await pilot.press("ctrl+a", "ctrl+k", "6", ".", "x")
+    async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
+        await show_group(pilot, screen, "Belt")
+        await type_into(pilot, screen, "f-belt--speed_m_s", "6.x")
         await wait_until(pilot, lambda: bool(screen.validation and screen.validation.problems)
                          and not screen.computing)
         await pilot.pause(0.3)
-        top = "\n".join(_screen_text(app).splitlines()[:5])
+        top = "\n".join(screen_text(app).splitlines()[:5])
         assert "results of the last valid design" in top.replace("\n", " ")
 
 
@@ -277,11 +233,9 @@ async def test_at_80x24_every_unit_fits_and_no_label_runs_into_its_value(bc101_t
     26-column label) ran straight into its value ('brakingtrue')."""
     from tui.widgets.editor import FieldRow
 
-    app = ConveyorApp(bc101_toml)
-    async with app.run_test(size=SIZE) as pilot:
-        screen = await main_ready(pilot)
+    async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
         for group in ("Belt", "Take-up", "Material"):
-            await _show_group(pilot, screen, group)
+            await show_group(pilot, screen, group)
             for row in screen.query(FieldRow):
                 label = row.query_one(".field-label")
                 if row.spec.unit:
@@ -307,37 +261,26 @@ def test_changed_line_keeps_the_count_of_the_rest_inside_the_width():
 async def test_at_80x24_the_status_line_fits(bc101_toml):
     """'methods: iso5048 (governing iso5048); press ctrl+t to add cema, analytical · 5 ms' and
     'changed: ...; +4 more (Results tab)' were cut at 80 columns (the time, the count)."""
-    app = ConveyorApp(bc101_toml)
-    async with app.run_test(size=SIZE) as pilot:
-        screen = await main_ready(pilot)
+    async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
         status = screen.query_one("#status", Static)
         width = status.content_region.width
         assert " ms · methods: " in str(status.render()) and len(str(status.render())) <= width
-        await _show_group(pilot, screen, "Belt")
-        w = screen.query_one("#f-belt--speed_m_s", FieldInput)
-        w.focus()
-        await pilot.press("ctrl+a", "ctrl+k", "6")
+        await show_group(pilot, screen, "Belt")
+        await type_into(pilot, screen, "f-belt--speed_m_s", "6")
         await main_ready(pilot, runs=2)
         text = str(status.render())
         assert text.startswith("changed: ") and "more (F4)" in text and len(text) <= width
 
 
 @sync
-async def test_plot_tab_under_no_color_does_not_crash(tmp_path, monkeypatch):
+async def test_plot_tab_under_no_color_does_not_crash(copy_sample, monkeypatch):
     """NO_COLOR=1, F7: AttributeError in Textual's monochrome filter (an empty canvas line
     without a style) and the app died; the dynamics plots had the repair, this one did not."""
-    import shutil
-
-    from .conftest import SAMPLES
     monkeypatch.setenv("NO_COLOR", "1")
-    p = tmp_path / "short_horizontal.toml"
-    shutil.copy(SAMPLES / "short_horizontal.toml", p)
-    app = ConveyorApp(p)
-    async with app.run_test(size=SIZE) as pilot:
-        await main_ready(pilot)
+    async with open_design(copy_sample("short_horizontal.toml"), SIZE) as (app, pilot, screen):
         await pilot.press("f7")
         await pilot.pause(0.5)
-        assert "distance along the belt" in _screen_text(app)
+        assert "distance along the belt" in screen_text(app)
     assert app.return_code in (None, 0)
 
 
@@ -352,3 +295,208 @@ def test_the_maps_colour_scale_leaves_room_for_its_top_label():
             segs = m._scale(24.7, hi, 64, width)
             text = "".join(s.text for s in segs)
             assert text.endswith(f"{hi:,.0f} kN (block maxima)") and len(text) <= width
+
+
+def _help_lists_key(key: str, text: str) -> bool:
+    """Whether the help ``text`` shows ``key`` (a Textual key name) as a key: at the start of
+    a cell, followed by the cell's padding or by ", " and another key."""
+    import re
+    if key.isdigit():  # the dynamics tabs 1..7 are one row
+        return 1 <= int(key) <= 7 and re.search(r"(?:^|\s)1 … 7\s", text) is not None
+    shown = {"question_mark": "?", "escape": "Escape", "enter": "Enter", "delete": "Delete"}.get(key, key)
+    if re.fullmatch(r"f\d+", shown):
+        shown = shown.upper()
+    return re.search(rf"(?:^|(?<=[\s,])){re.escape(shown)}(?=\s{{2,}}|, )", text, re.MULTILINE) is not None
+
+
+@sync
+async def test_at_80x24_the_help_shows_every_key_on_its_first_page(bc101_toml):
+    """The help was a Markdown table with a rule between rows: at 80x24 it showed six keys a
+    page (and wrapped 'ctrl+z,' from 'ctrl+y'). Every key of the app, the main screen, the
+    tables and the dynamics screen must be in sight when it opens; the notes scroll."""
+    from tui.app import ConveyorApp
+    from tui.screens.dialogs import HelpScreen
+    from tui.screens.dynamics import DynamicsScreen
+    from tui.screens.main import MainScreen
+    from tui.widgets.editor import DesignTable
+
+    async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
+        await pilot.press("f1")
+        await wait_until(pilot, lambda: isinstance(app.screen, HelpScreen))
+        await pilot.pause(0.3)
+        box = app.screen.query_one(".help").region
+        lines = screen_text(app).splitlines()[box.y:box.bottom]
+        text = "\n".join(line[box.x:box.right] for line in lines)
+        missing = [b.key for cls in (ConveyorApp, MainScreen, DesignTable, DynamicsScreen) for b in cls.BINDINGS
+                   if not any(_help_lists_key(k, text) for k in b.key.split(","))]
+        assert not missing, f"not in sight at 80x24: {missing}\n{text}"
+        assert "Close (Escape)" not in text
+        await pilot.press("end")  # the notes under the keys, and the button, scroll into sight
+        await pilot.pause(0.2)
+        assert "Close (Escape)" in screen_text(app)
+
+
+def _y_labels(app) -> list[str]:
+    """The y-axis tick labels of a plot at the screen's left edge (its 8-column margin)."""
+    labels = [line[:8].strip() for line in screen_text(app).splitlines()]
+    out = []
+    for label in labels:
+        try:
+            float(label.replace(",", ""))
+        except ValueError:
+            continue
+        out.append(label)
+    return out
+
+
+@sync
+async def test_a_flat_signal_gets_a_range_and_no_axis_reads_negative_zero():
+    """BC101 braking, Take-up tab: the winch holds, the travel is 0 all along, and the axis read
+    0.00000, 0.00000, 0.00000, -0.0000, -0.0000 (textual-plot's +-1e-6 round a flat line)."""
+    import re
+
+    import numpy as np
+    from textual.app import App
+
+    from tui.widgets.dyn_plot import DynPlot, Series
+
+    class One(App):
+        def compose(self):
+            yield DynPlot()
+
+    t = np.linspace(0.0, 60.0, 301)
+    for flat, near in ((0.0, 1.0), (483.0, 48.3)):
+        app = One()
+        async with app.run_test(size=(56, 20)) as pilot:
+            plot = app.query_one(DynPlot)
+            plot.show([Series("travel", t, np.full_like(t, flat))], "time (s)", "travel m")
+            await pilot.pause()
+            labels = _y_labels(app)
+            assert len(labels) >= 3 and len(set(labels)) == len(labels), labels
+            assert not [x for x in labels if re.fullmatch(r"-0(\.0*)?", x)], labels
+            values = [float(x.replace(",", "")) for x in labels]
+            assert min(values) <= flat - near / 2 and max(values) >= flat + near / 2, labels
+
+
+def test_axis_ticks_a_rounding_error_below_zero_is_zero():
+    from tui.widgets.dyn_plot import AxisTicks, flat_limits, no_negative_zero
+    assert AxisTicks().get_labels_for_ticks([-1e-17, 0.5, 1.0]) == ["0.0", "0.5", "1.0"]
+    assert no_negative_zero("-0") == "0" and no_negative_zero("-0.5") == "-0.5" and no_negative_zero("-") == "-"
+    assert flat_limits([[1.0, 2.0]]) == (None, None)  # a signal that varies keeps textual-plot's scaling
+    assert flat_limits([[4.0, 4.0]], (0.0, None)) == (0.0, None)  # 0..4 is a range
+    assert flat_limits([[0.0, 0.0]], (0.0, None)) == (0.0, 1.0)
+
+
+@sync
+async def test_the_cell_dialog_says_required_or_the_default_from_the_spec_row(bc101_toml):
+    """The cell dialog said "empty: the field's default" for every field, also for a required
+    one (a profile point's chainage has no default)."""
+    from tui.screens.dialogs import EditCellScreen
+    from tui.widgets.editor import DesignTable
+
+    async def hint(group, table_id, key):
+        await show_group(pilot, screen, group, enter=True)
+        table = screen.query_one(table_id, DesignTable)
+        table.focus()
+        table.move_cursor(row=0, column=[s.key for s in table.specs].index(key))
+        await pilot.press("enter")
+        await wait_until(pilot, lambda: isinstance(app.screen, EditCellScreen))
+        await pilot.pause()
+        text = " ".join(str(w.render()) for w in app.screen.query(Static))
+        await pilot.press("escape")
+        await wait_until(pilot, lambda: app.screen is screen)
+        return text
+
+    async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
+        required = await hint("Profile", "#t-profile", "chainage_m")
+        assert "required: it cannot be empty" in required and "default" not in required
+        with_default = await hint("Drives", "#t-drives", "motor_speed_rpm")
+        assert "empty: the default, 1490 rpm" in with_default
+        optional = await hint("Pulleys", "#t-pulleys", "mass_kg")
+        assert "empty: not given (optional)" in optional and "the default," not in optional
+
+
+def test_an_empty_name_is_no_default_to_show():
+    """A profile point's name defaults to '': the help line said "empty = default ."."""
+    from conveyor_calc.workbook.layout import BLOCKS
+    from tui.document import editable_specs
+    from tui.widgets.editor import field_help
+
+    block = next(b for b in BLOCKS if b.path == "profile")
+    spec = next(s for s in editable_specs(block) if s.key == "name")
+    assert spec.default == "" and "default" not in field_help(block, spec, 0)
+
+
+@sync
+async def test_at_80x24_the_description_wraps_and_all_of_it_can_be_edited(bc101_toml):
+    """The Description was a 25-column input: at 80 columns "Face conveyor, Clermont I" and
+    the rest out of sight."""
+    desc = "Face conveyor, Clermont IPCC, stage 3B (Beavers, Morrison & Rea case study)"
+    async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
+        w = screen.query_one("#f-conveyor--description")
+        r = w.region
+        lines = screen_text(app).splitlines()[r.y:r.bottom]
+        assert " ".join(" ".join(line[r.x:r.right] for line in lines).split()) == desc
+        # Up and Down go from field to field through it, as through an input
+        checker = screen.query_one("#f-conveyor--checker")
+        checker.focus()
+        await pilot.press("down")
+        assert app.focused is w
+        await pilot.press("up")
+        assert app.focused is checker
+        # edit its end, Enter goes on to the next field, the design's undo takes the edit back
+        w.focus()
+        w.move_cursor(w.document.end)
+        await pilot.press(*list(" rev B"))
+        assert screen.doc.value("conveyor", "description") == desc + " rev B"
+        await pilot.press("enter")
+        assert app.focused is screen.query_one("#f-conveyor--client")
+        assert screen.doc.value("conveyor", "description") == desc + " rev B"  # no line break
+        await pilot.press("ctrl+z")
+        await pilot.pause()
+        assert screen.doc.value("conveyor", "description") == desc
+        assert w.text == desc and screen.doc.can_redo  # the design's undo, not the text area's own
+        # a pasted line break is a space: the value stays one line
+        from textual import events
+        w.focus()
+        w.move_cursor(w.document.end)
+        app.post_message(events.Paste("\nrev C\n"))  # as from the terminal: to the focused field
+        await pilot.pause()
+        assert screen.doc.value("conveyor", "description") == desc + " rev C"  # the line break at the end: gone
+        await pilot.press("f6")  # a tab key, not the text area's "select line"
+        assert screen.query_one("#tabs").active == "tensions"
+
+
+@sync
+async def test_at_80x24_a_long_field_help_is_shown_whole_and_its_field_stays_in_sight(bc101_toml):
+    """The line under the form was two rows: a third of the fields' help was cut at 80 columns
+    (the surcharge angle's ended "(area b^2 tan theta / 6")."""
+    from tui.widgets.editor import field_help
+
+    async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
+        await show_group(pilot, screen, "Material")
+        row = next(r for r in screen.query("FieldRow") if r.path == "material.surcharge_angle_deg")
+        w = row.query_one(".field-value")
+        w.focus()
+        await pilot.pause(0.2)
+        whole = field_help(row.block, row.spec)
+        assert len(whole) > 2 * 78
+        box = screen.query_one("#field-help").region
+        lines = screen_text(app).splitlines()[box.y:box.bottom]
+        assert " ".join(" ".join(line[box.x:box.right] for line in lines).split()) == " ".join(whole.split())
+        form = screen.query_one("#form").region
+        assert form.contains_region(w.region)
+
+
+@sync
+async def test_f3_goes_back_to_the_field_last_edited(bc101_toml):
+    """Edit a field, F4 to see what changed, F3 back: the focus was on the group list, seven
+    Downs away from the field."""
+    async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
+        await show_group(pilot, screen, "Belt")
+        w = await type_into(pilot, screen, "f-belt--speed_m_s", "6")
+        await main_ready(pilot, runs=2)
+        await pilot.press("f4")
+        assert app.focused is screen.query_one("#results-scroll")
+        await pilot.press("f3")
+        assert app.focused is w
