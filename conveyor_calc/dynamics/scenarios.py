@@ -1064,6 +1064,9 @@ def _checks(design: Design, scenario: Scenario, res: ScenarioResult) -> list[Che
     drive_name = mesh.drives[0].name if mesh.drives else ""
     if scenario.kind in STOP_KINDS:
         v_end = float(np.max(np.abs(res.node_velocity_m_s[-1]))) / v
+        # a node held by the exact Coulomb law is at rest to round-off (the mean of two
+        # half-step velocities of 1e-17 m/s), which the check would print as 2.5e-18 x v
+        v_end = 0.0 if v_end < 1e-9 else v_end
         out.append(mk("belt at rest by the end of the run", v_end, STOP_SPEED_FRACTION, "x v",
                       res.event_time_s is not None, f"<= {STOP_SPEED_FRACTION:g}", ""))
         out.append(mk("roll-back of the drive pulley after the stop", res.rollback_m, 0.01, "m",
