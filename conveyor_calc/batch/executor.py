@@ -10,8 +10,10 @@ and reports a process that died.
   has imported the calculator once (``forkserver``), so a task starts in milliseconds.
 - :class:`DaskExecutor`: the same tasks on a Dask distributed cluster, an existing one
   (``tcp://HOST:PORT``) or a LocalCluster started here (``local``). ``dask[distributed]``
-  is an optional extra. With a timeout, each task runs in a child process of the Dask
-  worker (``python -m conveyor_calc.batch.child``) so that it can be stopped.
+  is an optional extra. A Dask worker hands each task to a task server of its own (``python
+  -m conveyor_calc.batch.child``, one per task running at once): the server is the local
+  pool above, one task at a time, so a task on Dask starts warm, is stopped at its timeout
+  the same way, and a task that ends its process ends only that process, never the worker.
 
 Results are the same whichever executor runs them: the task is the same function on the
 same argument, and every number it returns comes from it, not from the executor.
@@ -24,6 +26,7 @@ import os
 import pickle
 import subprocess
 import sys
+import threading
 import time
 import traceback
 from dataclasses import dataclass
@@ -41,6 +44,10 @@ INSTALL_HINT = "pip install 'conveyor_calc[distributed]'"
 
 class ExecutorError(UsageError):
     """The executor cannot start (bad --workers, no Dask, unreachable scheduler)."""
+
+
+class Stopped(Exception):
+    """A run ended by its ``stop`` callback (a task server whose Dask worker died)."""
 
 
 @dataclass
@@ -75,9 +82,24 @@ def _child(conn, fn, arg) -> None:
         conn.close()
 
 
+def timeout_error(timeout: float) -> str:
+    """The error of a task stopped at its limit; the same words on every executor."""
+    return f"stopped after {timeout:g} s (--timeout)"
+
+
+def died_error(code: int | None, what: str = "the process running it") -> str:
+    """The error of a task whose process died: how (exit code or signal)."""
+    why = f"signal {-code}" if code is not None and code < 0 else f"exit code {code}"
+    return f"{what} died ({why})"
+
+
 def probe(job: dict[str, Any]) -> dict:
-    """A task for checking an executor (and its tests): sleeps ``sleep`` s, then exits the process with
-    ``exit``, raises ``raise``, or returns ``{"value": value, "pid": ...}``."""
+    """A task for checking an executor (and its tests): writes its process id to the file ``pidfile``
+    (so a test can see that a stopped task's process is gone), sleeps ``sleep`` s, then exits the
+    process with ``exit``, raises ``raise``, or returns ``{"value": value, "pid": ...}``."""
+    if "pidfile" in job:
+        with open(job["pidfile"], "w") as f:
+            f.write(str(os.getpid()))
     time.sleep(float(job.get("sleep", 0)))
     if "exit" in job:
         os._exit(int(job["exit"]))
@@ -114,7 +136,10 @@ class LocalExecutor:
 
     def run(self, fn: Callable[[Any], dict], args: Iterable[Any], *, timeout: float | None = None,
             on_start: Callable[[int], None] | None = None,
-            on_done: Callable[[Outcome], None] | None = None) -> list[Outcome]:
+            on_done: Callable[[Outcome], None] | None = None,
+            stop: Callable[[], bool] | None = None) -> list[Outcome]:
+        """Every task, ``workers`` at a time, in order of ``args``. ``stop`` (asked about twice a
+        second) ends the run: the running tasks are killed and :class:`Stopped` is raised."""
         todo = list(enumerate(args))
         todo.reverse()
         self._warm()
@@ -133,6 +158,8 @@ class LocalExecutor:
 
         try:
             while todo or running:
+                if stop is not None and stop():
+                    raise Stopped("the run was stopped")
                 while todo and len(running) < self.workers:
                     i, arg = todo.pop()
                     recv, send = self.ctx.Pipe(duplex=False)
@@ -155,16 +182,14 @@ class LocalExecutor:
                             state, value = conn.recv()
                         except (EOFError, OSError):
                             proc.join(1)
-                            code = proc.exitcode
-                            why = f"signal {-code}" if code is not None and code < 0 else f"exit code {code}"
-                            finish(i, Outcome(i, CRASHED, None, f"the process running it died ({why})", elapsed))
+                            finish(i, Outcome(i, CRASHED, None, died_error(proc.exitcode), elapsed))
                             continue
                         if state == DONE:
                             finish(i, Outcome(i, DONE, value, "", elapsed))
                         else:
                             finish(i, Outcome(i, CRASHED, None, value, elapsed))
                     elif timeout is not None and elapsed > timeout:
-                        finish(i, Outcome(i, TIMEOUT, None, f"stopped after {timeout:g} s (--timeout)", elapsed))
+                        finish(i, Outcome(i, TIMEOUT, None, timeout_error(timeout), elapsed))
         finally:
             for i in list(running):
                 proc, conn, _ = running.pop(i)
@@ -177,35 +202,76 @@ class LocalExecutor:
         pass
 
 
-def _in_subprocess(payload: tuple[Callable[[Any], dict], Any, float]) -> tuple[str, Any]:
-    """Run a task in a child process (``python -m conveyor_calc.batch.child``) and stop it at the timeout.
+def send_frame(f, data: bytes) -> None:
+    """One message of the task server's protocol: its length (8 bytes) and its bytes."""
+    f.write(len(data).to_bytes(8, "big") + data)
+    f.flush()
 
-    Used on a Dask worker, whose process is a daemon and may not fork with multiprocessing.
+
+def recv_frame(f) -> bytes | None:
+    """The next message, or None at the end of the stream (the other side closed it or died)."""
+    head = f.read(8)
+    if len(head) < 8:
+        return None
+    data = f.read(int.from_bytes(head, "big"))
+    return data if len(data) == int.from_bytes(head, "big") else None
+
+
+_idle_lock = threading.Lock()
+_idle: list[subprocess.Popen] = []  # this (Dask worker) process's task servers waiting for a task
+
+
+def _task_server() -> subprocess.Popen:
+    """An idle task server of this process, or a new one (it warms up on its first task)."""
+    with _idle_lock:
+        while _idle:
+            srv = _idle.pop()
+            if srv.poll() is None:
+                return srv
+    # stderr: the worker's own, so what a task writes there is in the worker's log
+    return subprocess.Popen([sys.executable, "-m", "conveyor_calc.batch.child"], stdin=subprocess.PIPE,
+                            stdout=subprocess.PIPE)
+
+
+def drop_task_servers() -> int:
+    """End this process's idle task servers (run on every worker when a run ends, so that no
+    process of ours stays on a cluster between runs). Returns how many."""
+    with _idle_lock:
+        servers = list(_idle)
+        _idle.clear()
+    for srv in servers:
+        srv.stdin.close()  # the end of its input: it exits, and its fork server with it
+        try:
+            srv.wait(10)
+        except subprocess.TimeoutExpired:
+            srv.kill()
+            srv.wait()
+        srv.stdout.close()
+    return len(servers)
+
+
+def _on_worker(payload: tuple[bytes, float | None]) -> tuple[str, Any, float]:
+    """One task on a Dask worker, run by a task server (:mod:`.child`) of the worker.
+
+    The task comes pickled and goes to the server as it came: the worker never loads it, so
+    the worker needs nothing of the calculator. Returns (state, value or error, seconds).
     """
-    fn, arg, timeout = payload
-    proc = subprocess.Popen([sys.executable, "-m", "conveyor_calc.batch.child"], stdin=subprocess.PIPE,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    task, timeout = payload
+    srv = _task_server()
+    reply = None
     try:
-        data, err = proc.communicate(pickle.dumps((fn, arg)), timeout=timeout)
-    except subprocess.TimeoutExpired:
-        proc.kill()
-        proc.communicate()
-        return TIMEOUT, f"stopped after {timeout:g} s (--timeout)"
-    if proc.returncode != 0 or not data:
-        tail = err.decode(errors="replace").strip().splitlines()[-3:]
-        return CRASHED, f"the process running it died (exit code {proc.returncode}) " + " ".join(tail)
-    state, value = pickle.loads(data)
-    return state, value
-
-
-def _on_worker(payload: tuple[Callable[[Any], dict], Any, float | None]) -> tuple[str, Any, float]:
-    fn, arg, timeout = payload
-    t0 = time.perf_counter()
-    if timeout is None:
-        state, value = call_safely(fn, arg)
-    else:
-        state, value = _in_subprocess((fn, arg, timeout))
-    return state, value, time.perf_counter() - t0
+        send_frame(srv.stdin, pickle.dumps((task, timeout)))
+        reply = recv_frame(srv.stdout)
+    except OSError:  # BrokenPipeError: the server had died
+        pass
+    if reply is None:  # the server itself died (a task that dies is in the reply)
+        if srv.poll() is None:
+            srv.kill()
+        srv.wait()
+        return CRASHED, died_error(srv.returncode, "the task server running it"), 0.0
+    with _idle_lock:
+        _idle.append(srv)
+    return pickle.loads(reply)
 
 
 class DaskExecutor:
@@ -227,7 +293,7 @@ class DaskExecutor:
         if address == "local":
             n = workers or default_workers()
             self.cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1",
-                                        dashboard_address=None, preload=PRELOAD)
+                                        dashboard_address=None)
             self.client = Client(self.cluster)
         else:
             if not address.startswith(("tcp://", "tls://", "ws://", "wss://", "inproc://", "ucx://")):
@@ -249,30 +315,38 @@ class DaskExecutor:
             on_start: Callable[[int], None] | None = None,
             on_done: Callable[[Outcome], None] | None = None) -> list[Outcome]:
         from dask.distributed import as_completed
-        args = list(args)
-        futures = {}
+        futures: dict[Any, int] = {}
         for i, arg in enumerate(args):
-            fut = self.client.submit(_on_worker, (fn, arg, timeout), pure=False)
+            fut = self.client.submit(_on_worker, (pickle.dumps((fn, arg)), timeout), pure=False)
             futures[fut] = i
             if on_start:
                 on_start(i)
         out: dict[int, Outcome] = {}
         t_submit = time.perf_counter()
-        for fut in as_completed(futures):
-            i = futures[fut]
-            try:
-                state, value, seconds = fut.result()
-            except Exception as exc:  # the worker died or the task could not be sent
-                o = Outcome(i, CRASHED, None, f"the Dask task failed: {type(exc).__name__}: {exc}",
-                            time.perf_counter() - t_submit)
-            else:
-                if state == DONE:
-                    o = Outcome(i, DONE, value, "", seconds)
+        try:
+            for fut in as_completed(futures):
+                # forget each future once its result is here: a result the client still holds is
+                # recomputed when the worker that keeps it dies, i.e. a design would run again
+                i = futures.pop(fut)
+                try:
+                    state, value, seconds = fut.result()
+                except Exception as exc:  # the worker died (KilledWorker) or the task could not be sent
+                    o = Outcome(i, CRASHED, None, f"the Dask task failed: {type(exc).__name__}: {exc}",
+                                time.perf_counter() - t_submit)
                 else:
-                    o = Outcome(i, state, None, value, seconds)
-            out[i] = o
-            if on_done:
-                on_done(o)
+                    if state == DONE:
+                        o = Outcome(i, DONE, value, "", seconds)
+                    else:
+                        o = Outcome(i, state, None, value, seconds)
+                del fut
+                out[i] = o
+                if on_done:
+                    on_done(o)
+        finally:
+            if futures:  # interrupted: what is still queued never starts
+                self.client.cancel(list(futures))
+            # a worker that died took its servers with it; the others end theirs
+            self.client.run(drop_task_servers, on_error="ignore")
         return [out[i] for i in sorted(out)]
 
     def close(self) -> None:
