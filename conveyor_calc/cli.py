@@ -356,44 +356,27 @@ def render_static(result, console: Console) -> None:
     console.print(f"fill cross-section {cap.fill_cross_section_m2:.4f} m2, filling ratio {cap.filling_ratio:.2f}"
                   + (f", C = {result.secondary_coefficient:.3f}" if result.secondary_coefficient else ""),
                   highlight=False)
-    rows = [
-        ("Effective tension", "kN", lambda c: c.effective_tension_N / 1e3, 1),
-        ("  main resistance", "kN", lambda c: c.main_resistance_N / 1e3, 1),
-        ("  secondary", "kN", lambda c: c.secondary_resistance_N / 1e3, 1),
-        ("  special", "kN", lambda c: c.special_resistance_N / 1e3, 1),
-        ("  lift", "kN", lambda c: c.lift_resistance_N / 1e3, 1),
-        ("Equivalent f", "", lambda c: c.equivalent_f, 4),
-        ("Power at pulleys", "kW", lambda c: c.power_at_pulley_W / 1e3, 0),
-        ("Motor power", "kW", lambda c: c.motor_power_W / 1e3, 0),
-        ("T1 / tight side", "kN", lambda c: c.T1_N / 1e3, 1),
-        ("T2 / slack side", "kN", lambda c: c.T2_N / 1e3, 1),
-        ("Max tension", "kN", lambda c: c.max_tension_N / 1e3, 1),
-        ("Min tension", "kN", lambda c: c.min_tension_N / 1e3, 1),
-        ("Take-up force", "kN", lambda c: c.takeup_force_N / 1e3, 1),
-        ("Slip margin run / start", "", lambda c: f"{_fmt(c.slip_margin, 2)} / {_fmt(c.slip_margin_start, 2)}", None),
-        ("Belt safety factor", "", lambda c: c.belt_safety_factor, 2),
-        ("Sag min T carry/return", "kN",
-         lambda c: f"{_fmt(c.sag_min_tension_carry_N / 1e3)} / {_fmt(c.sag_min_tension_return_N / 1e3)}", None),
-    ]
+    from .static.results import fmt_number, key_results
+    rows = key_results("effective_tension", "main_resistance", "secondary_resistance", "special_resistance",
+                       "lift_resistance", "equivalent_f", "power_at_pulley", "motor_power", "T1", "T2",
+                       "max_tension", "min_tension", "takeup_force", "slip_margin", "slip_margin_start",
+                       "belt_safety_factor", "sag_min_tension_carry", "sag_min_tension_return")
     for lc in result.load_cases:
         table = Table(title=f"load case: {lc}", title_justify="left")
         table.add_column("quantity")
         table.add_column("unit")
         for m in result.methods:
             table.add_column(m, justify="right")
-        for label, unit, get, digits in rows:
-            cells = []
-            for m in result.methods:
-                v = get(result.case(m, lc))
-                cells.append(v if digits is None else _fmt(v, digits))
-            table.add_row(label, unit, *cells)
-        for m in result.methods:
-            c = result.case(m, lc)
-            if len(c.main_breakdown_N) > 1:
-                for k, v in c.main_breakdown_N.items():
-                    cells = [(_fmt(result.case(mm, lc).main_breakdown_N.get(k, float("nan")) / 1e3)
-                              if mm == m else "") for mm in result.methods]
-                    table.add_row(f"    {k}", "kN", *cells)
+        cases = [result.case(m, lc) for m in result.methods]
+        # the parts of the main resistance of the methods that model it in parts, one row a part
+        parts = list(dict.fromkeys(p for c in cases if len(c.main_breakdown_N) > 1 for p in c.main_breakdown_N))
+        for k in rows:  # a part of a total (the resistances) indented under it
+            table.add_row(("  " if k.part_of else "") + k.short, k.unit, *[k.text(c) for c in cases])
+            if k.key == "main_resistance":
+                for p in parts:
+                    table.add_row(f"    {p.replace('_', ' ')}", "kN", *[
+                        fmt_number(c.main_breakdown_N[p] / 1e3, 1)
+                        if len(c.main_breakdown_N) > 1 and p in c.main_breakdown_N else "" for c in cases])
         console.print(table)
     other = [c for c in result.checks if not c.passed and c.method != result.governing_method]
     if other:

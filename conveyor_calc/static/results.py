@@ -169,30 +169,128 @@ class StaticResult:
         return pd.DataFrame(data)
 
     def summary_frame(self) -> pd.DataFrame:
-        """One row per (load case, method): the headline numbers in display units."""
+        """One row per (load case, method): every key result (:data:`KEY_RESULTS`) in its
+        display unit, columns ``<key>_<unit>`` (``effective_tension_kN``, ``slip_margin``)."""
         rows = []
         for (m, lc), c in self.cases.items():
-            rows.append({
-                "load_case": lc, "method": m,
-                "effective_tension_kN": c.effective_tension_N / 1e3,
-                "power_at_pulley_kW": c.power_at_pulley_W / 1e3,
-                "motor_power_kW": c.motor_power_W / 1e3,
-                "T1_kN": c.T1_N / 1e3, "T2_kN": c.T2_N / 1e3,
-                "max_tension_kN": c.max_tension_N / 1e3, "min_tension_kN": c.min_tension_N / 1e3,
-                "takeup_force_kN": c.takeup_force_N / 1e3,
-                "main_resistance_kN": c.main_resistance_N / 1e3,
-                "secondary_resistance_kN": c.secondary_resistance_N / 1e3,
-                "special_resistance_kN": c.special_resistance_N / 1e3,
-                "lift_resistance_kN": c.lift_resistance_N / 1e3,
-                "slip_margin": c.slip_margin, "belt_safety_factor": c.belt_safety_factor,
-                "equivalent_f": c.equivalent_f,
-            })
+            row: dict[str, object] = {"load_case": lc, "method": m}
+            row.update({k.column: k.value(c) for k in KEY_RESULTS})
+            rows.append(row)
         return pd.DataFrame(rows)
 
     def checks_frame(self) -> pd.DataFrame:
         return pd.DataFrame([{
             "check": c.name, "load_case": c.load_case, "method": c.method, "value": c.value,
             "rule": c.rule, "unit": c.unit, "passed": c.passed} for c in self.checks])
+
+
+@dataclass(frozen=True)
+class KeyResult:
+    """A headline number of one load case by one method, as every front end shows it.
+
+    The value is read in SI from the :class:`CaseResult` attribute ``attr`` and shown as
+    ``SI / scale`` in ``unit`` with ``digits`` decimals. ``label`` is the printed report's
+    wording (the workbook), ``short`` the terminal's (the CLI and the TUI, where a column is
+    narrow); ``part_of`` names the total this quantity is a part of (the terminals indent it
+    under that total). ``key`` is stable: front ends choose their rows by it.
+    """
+
+    key: str
+    label: str
+    short: str
+    attr: str
+    unit: str = ""
+    scale: float = 1.0
+    digits: int = 2
+    part_of: str = ""
+
+    def si(self, case: CaseResult) -> float:
+        return float(getattr(case, self.attr))
+
+    def value(self, case: CaseResult) -> float:
+        """The value in the display unit (NaN stays NaN)."""
+        return self.si(case) / self.scale
+
+    def text(self, case: CaseResult) -> str:
+        """The value as the terminals show it: thousands separated, ``digits`` decimals,
+        "-" for no value (NaN, infinity) and never "-0.0" (a round-off below the last digit).
+
+        >>> from types import SimpleNamespace as Case
+        >>> KEY["lift_resistance"].text(Case(lift_resistance_N=-1e-9))
+        '0.0'
+        >>> KEY["motor_power"].text(Case(motor_power_W=3_006_280.0)), KEY["slip_margin"].text(Case(slip_margin=math.inf))
+        ('3,006', '-')
+        """
+        return fmt_number(self.value(case), self.digits)
+
+    @property
+    def number_format(self) -> str:
+        """The Excel number format of the same digits: ``#,##0.0`` for 1."""
+        return "#,##0" + ("." + "0" * self.digits if self.digits else "")
+
+    @property
+    def column(self) -> str:
+        """The column name with the unit: ``effective_tension_kN``, ``slip_margin``."""
+        return f"{self.key}_{self.unit}" if self.unit else self.key
+
+    @property
+    def relative(self) -> bool:
+        """A change of a force or a power is said in percent; of a ratio as old -> new."""
+        return bool(self.unit)
+
+
+def fmt_number(x: float | None, digits: int) -> str:
+    """``x`` with thousands separators and ``digits`` decimals; "-" for None, NaN and
+    infinities; a value that rounds to zero prints without a sign.
+
+    >>> fmt_number(-0.04, 1), fmt_number(float("nan"), 2), fmt_number(1234.56, 0)
+    ('0.0', '-', '1,235')
+    """
+    if x is None or not math.isfinite(x):
+        return "-"
+    text = f"{x:,.{digits}f}"
+    return text[1:] if text.startswith("-") and not text.strip("-0.,") else text
+
+
+def _kN(key: str, label: str, short: str, attr: str, part_of: str = "") -> KeyResult:
+    return KeyResult(key, label, short, attr, "kN", 1e3, 1, part_of)
+
+
+#: the key results of a load case, in the order of the reports; every front end (the CLI,
+#: the TUI, the workbook's Design Summary and Static Tensions) picks its rows from here
+KEY_RESULTS: tuple[KeyResult, ...] = (
+    _kN("effective_tension", "Effective tension F_U, running", "Effective tension", "effective_tension_N"),
+    _kN("effective_tension_start", "Effective tension F_U, starting", "Effective tension, start",
+        "effective_tension_start_N"),
+    _kN("main_resistance", "Main resistance F_H", "main resistance", "main_resistance_N", "effective_tension"),
+    _kN("secondary_resistance", "Secondary resistances F_N", "secondary", "secondary_resistance_N",
+        "effective_tension"),
+    _kN("special_resistance", "Special resistances F_S", "special", "special_resistance_N", "effective_tension"),
+    _kN("lift_resistance", "Lift resistance F_St", "lift", "lift_resistance_N", "effective_tension"),
+    KeyResult("power_at_pulley", "Power at the drive pulleys", "Power at pulleys", "power_at_pulley_W", "kW",
+              1e3, 0),
+    KeyResult("motor_power", "Motor power required", "Motor power", "motor_power_W", "kW", 1e3, 0),
+    _kN("T1", "Tight side T1", "T1 tight side", "T1_N"),
+    _kN("T2", "Slack side T2", "T2 slack side", "T2_N"),
+    _kN("max_tension", "Largest tension, running", "Max tension", "max_tension_N"),
+    _kN("max_tension_start", "Largest tension, starting", "Max tension, start", "max_tension_start_N"),
+    _kN("min_tension", "Least tension", "Min tension", "min_tension_N"),
+    _kN("sag_min_tension_carry", "Least tension for sag, carry", "Sag min tension, carry", "sag_min_tension_carry_N"),
+    _kN("sag_min_tension_return", "Least tension for sag, return", "Sag min tension, return", "sag_min_tension_return_N"),
+    _kN("takeup_force", "Take-up force", "Take-up force", "takeup_force_N"),
+    KeyResult("slip_margin", "Slip margin, running", "Slip margin", "slip_margin"),
+    KeyResult("slip_margin_start", "Slip margin, starting", "Slip margin, start", "slip_margin_start"),
+    KeyResult("belt_safety_factor", "Belt safety factor, running", "Belt safety factor", "belt_safety_factor"),
+    KeyResult("belt_safety_factor_start", "Belt safety factor, starting", "Belt safety factor, start",
+              "belt_safety_factor_start"),
+    KeyResult("equivalent_f", "Equivalent friction factor f", "Equivalent f", "equivalent_f", digits=4),
+)
+KEY: dict[str, KeyResult] = {k.key: k for k in KEY_RESULTS}
+
+
+def key_results(*keys: str) -> tuple[KeyResult, ...]:
+    """The key results named by ``keys``, in that order (a misspelt key is a KeyError)."""
+    return tuple(KEY[k] for k in keys)
 
 
 def finite(x: float) -> float | None:

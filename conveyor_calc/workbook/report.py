@@ -16,14 +16,14 @@ from __future__ import annotations
 
 import datetime as _dt
 import math
-from typing import Any, Callable
+from typing import Any
 
 from openpyxl.styles import Alignment, Font, PatternFill
 from openpyxl.utils import get_column_letter
 from openpyxl.worksheet.pagebreak import Break
 
 from ..model.design import G, Design
-from ..static.results import StaticResult
+from ..static.results import StaticResult, key_results
 from ..verdict import Verdict, describe
 from . import style
 
@@ -315,9 +315,9 @@ def fill_summary(ws, design: Design, result: StaticResult, v: Verdict,
     right.section(f"Tensions and power by load case: {G_}", ())
     right.table_head(("Quantity",) + heads + ("Unit",) if len(lcs) == 5 else
                      ("Quantity",) + heads + ("",) * (5 - len(lcs)) + ("Unit",))
-    for label, get, unit, fmt in _CASE_ROWS:
-        vals = [get(r.governing(lc)) for lc in lcs] + [None] * (5 - len(lcs))
-        right.table_row([label] + vals + [unit], [None] + [fmt] * 5 + [None])
+    for k in _CASE_ROWS:
+        vals = [k.value(r.governing(lc)) for lc in lcs] + [None] * (5 - len(lcs))
+        right.table_row([k.label] + vals + [k.unit], [None] + [k.number_format] * 5 + [None])
     right.table_row(["Installed power", d.installed_power_W / 1000] + [None] * 4 + ["kW"],
                     [None, "#,##0", None, None, None, None, None])
 
@@ -330,9 +330,9 @@ def fill_summary(ws, design: Design, result: StaticResult, v: Verdict,
         ms = list(r.methods)[:5]
         heads = ("Quantity",) + tuple(method_title(x) + ("*" if x == gov else "") for x in ms)
         mc.table_head(heads + ("",) * (6 - len(heads)) + ("Unit",))
-        for label, get, unit, fmt in _COMPARE_ROWS:
-            vals = [get(r.case(x, full)) for x in ms]
-            mc.table_row([label] + vals + [None] * (5 - len(vals)) + [unit], [None] + [fmt] * 5 + [None])
+        for k in _COMPARE_ROWS:
+            vals = [k.value(r.case(x, full)) for x in ms]
+            mc.table_row([k.label] + vals + [None] * (5 - len(vals)) + [k.unit], [None] + [k.number_format] * 5 + [None])
         right.row = mc.row
     page1_end = max(left.row, right.row)
     ws.row_breaks.append(Break(id=page1_end))
@@ -484,34 +484,10 @@ def fill_summary(ws, design: Design, result: StaticResult, v: Verdict,
     return last
 
 
-def _rows() -> tuple[tuple[str, Callable, str, str], ...]:
-    return (
-        ("Effective tension F_U, running", lambda c: c.effective_tension_N / 1e3, "kN", "#,##0.0"),
-        ("Effective tension F_U, starting", lambda c: c.effective_tension_start_N / 1e3, "kN", "#,##0.0"),
-        ("Power at the drive pulleys", lambda c: c.power_at_pulley_W / 1e3, "kW", "#,##0"),
-        ("Motor power required", lambda c: c.motor_power_W / 1e3, "kW", "#,##0"),
-        ("Tight side T1", lambda c: c.T1_N / 1e3, "kN", "#,##0.0"),
-        ("Slack side T2", lambda c: c.T2_N / 1e3, "kN", "#,##0.0"),
-        ("Largest tension, running", lambda c: c.max_tension_N / 1e3, "kN", "#,##0.0"),
-        ("Largest tension, starting", lambda c: c.max_tension_start_N / 1e3, "kN", "#,##0.0"),
-        ("Least tension", lambda c: c.min_tension_N / 1e3, "kN", "#,##0.0"),
-        ("Least tension for sag, carry", lambda c: c.sag_min_tension_carry_N / 1e3, "kN", "#,##0.0"),
-        ("Least tension for sag, return", lambda c: c.sag_min_tension_return_N / 1e3, "kN", "#,##0.0"),
-        ("Take-up force", lambda c: c.takeup_force_N / 1e3, "kN", "#,##0.0"),
-        ("Slip margin, running", lambda c: c.slip_margin, "", "0.00"),
-        ("Slip margin, starting", lambda c: c.slip_margin_start, "", "0.00"),
-        ("Belt safety factor, running", lambda c: c.belt_safety_factor, "", "0.00"),
-        ("Belt safety factor, starting", lambda c: c.belt_safety_factor_start, "", "0.00"),
-    )
-
-
-_CASE_ROWS = _rows()
-_COMPARE_ROWS = (
-    ("Main resistance F_H", lambda c: c.main_resistance_N / 1e3, "kN", "#,##0.0"),
-    ("Effective tension F_U, running", lambda c: c.effective_tension_N / 1e3, "kN", "#,##0.0"),
-    ("Motor power required", lambda c: c.motor_power_W / 1e3, "kW", "#,##0"),
-    ("Largest tension, running", lambda c: c.max_tension_N / 1e3, "kN", "#,##0.0"),
-    ("Take-up force", lambda c: c.takeup_force_N / 1e3, "kN", "#,##0.0"),
-    ("Equivalent friction factor f", lambda c: c.equivalent_f, "", "0.0000"),
-)
-
+#: the tensions and power by load case (right panel, page 1) and the methods compared under it
+_CASE_ROWS = key_results("effective_tension", "effective_tension_start", "power_at_pulley", "motor_power", "T1", "T2",
+                         "max_tension", "max_tension_start", "min_tension", "sag_min_tension_carry",
+                         "sag_min_tension_return", "takeup_force", "slip_margin", "slip_margin_start",
+                         "belt_safety_factor", "belt_safety_factor_start")
+_COMPARE_ROWS = key_results("main_resistance", "effective_tension", "motor_power", "max_tension", "takeup_force",
+                            "equivalent_f")

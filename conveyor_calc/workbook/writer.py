@@ -32,7 +32,7 @@ from openpyxl.utils import get_column_letter
 from ..model.build import design_to_dict
 from ..model.design import Design
 from ..model.errors import Problem
-from ..static.results import StaticResult
+from ..static.results import StaticResult, key_results
 from . import charts, files, quickload, style
 from .layout import INFO_SHEET, INPUT_SHEETS
 from .quickload import MARKER, PROPERTY
@@ -392,31 +392,6 @@ def verdict_of(ctx: ResultContext):
     return verdict(ctx.static, dyn)
 
 
-_CASE_ROWS = (
-    ("Effective tension F_U, running", lambda c: c.effective_tension_N / 1e3, "kN", "0.0"),
-    ("Effective tension, starting", lambda c: c.effective_tension_start_N / 1e3, "kN", "0.0"),
-    ("  Main resistance", lambda c: c.main_resistance_N / 1e3, "kN", "0.0"),
-    ("  Secondary resistance", lambda c: c.secondary_resistance_N / 1e3, "kN", "0.0"),
-    ("  Special resistance", lambda c: c.special_resistance_N / 1e3, "kN", "0.0"),
-    ("  Lift resistance", lambda c: c.lift_resistance_N / 1e3, "kN", "0.0"),
-    ("Power at the drive pulleys", lambda c: c.power_at_pulley_W / 1e3, "kW", "#,##0"),
-    ("Motor power required", lambda c: c.motor_power_W / 1e3, "kW", "#,##0"),
-    ("Tight side tension T1", lambda c: c.T1_N / 1e3, "kN", "0.0"),
-    ("Slack side tension T2", lambda c: c.T2_N / 1e3, "kN", "0.0"),
-    ("Largest belt tension, running", lambda c: c.max_tension_N / 1e3, "kN", "0.0"),
-    ("Largest belt tension, starting", lambda c: c.max_tension_start_N / 1e3, "kN", "0.0"),
-    ("Least belt tension", lambda c: c.min_tension_N / 1e3, "kN", "0.0"),
-    ("Take-up force", lambda c: c.takeup_force_N / 1e3, "kN", "0.0"),
-    ("Least tension for sag, carry", lambda c: c.sag_min_tension_carry_N / 1e3, "kN", "0.0"),
-    ("Least tension for sag, return", lambda c: c.sag_min_tension_return_N / 1e3, "kN", "0.0"),
-    ("Drive slip margin, running", lambda c: c.slip_margin, "", "0.00"),
-    ("Drive slip margin, starting", lambda c: c.slip_margin_start, "", "0.00"),
-    ("Belt safety factor, running", lambda c: c.belt_safety_factor, "", "0.00"),
-    ("Belt safety factor, starting", lambda c: c.belt_safety_factor_start, "", "0.00"),
-    ("Equivalent friction factor f", lambda c: c.equivalent_f, "", "0.0000"),
-)
-
-
 # -- Static Tensions -------------------------------------------------------------------------
 #: the one coordinate along the conveyor on every chart: the chainage of the profile
 CHAINAGE_TITLE = "Chainage from the tail (m, horizontal, as in the profile): carry tail to head, return head to tail"
@@ -528,22 +503,18 @@ def write_static_sheet(wb: Workbook, ctx: ResultContext) -> list[str]:
     ws.row_dimensions[head].height = 32
     rr = head + 1
     parts = sorted({k for mm, lc in cases for k in r.case(mm, lc).main_breakdown_N})
-    lines = [("Main resistance F_H", lambda c: c.main_resistance_N / 1e3, "kN")]
-    if len(parts) > 1:
+    main, *rest = key_results("main_resistance", "secondary_resistance", "special_resistance", "lift_resistance",
+                              "effective_tension", "power_at_pulley", "motor_power", "equivalent_f")
+    lines = [(main.label, main.value, main.unit, main.number_format)]
+    if len(parts) > 1:  # the parts of the main resistance of the methods that model it in parts
         lines += [(f"  of which {k.replace('_', ' ')}", (lambda k: lambda c: c.main_breakdown_N.get(k, math.nan) / 1e3)(k),
-                   "kN") for k in parts]
-    lines += [("Secondary resistances F_N", lambda c: c.secondary_resistance_N / 1e3, "kN"),
-              ("Special resistances F_S", lambda c: c.special_resistance_N / 1e3, "kN"),
-              ("Lift resistance F_St", lambda c: c.lift_resistance_N / 1e3, "kN"),
-              ("Effective tension F_U", lambda c: c.effective_tension_N / 1e3, "kN"),
-              ("Power at the drive pulleys", lambda c: c.power_at_pulley_W / 1e3, "kW"),
-              ("Motor power", lambda c: c.motor_power_W / 1e3, "kW"),
-              ("Equivalent friction factor f", lambda c: c.equivalent_f, "")]
-    for label, get, unit in lines:
+                   "kN", main.number_format) for k in parts]
+    lines += [(k.label, k.value, k.unit, k.number_format) for k in rest]
+    for label, get, unit, fmt in lines:
         ws.cell(row=rr, column=1, value=label).border = style.BOX
         for j, (mm, lc) in enumerate(cases, start=2):
             c = ws.cell(row=rr, column=j, value=_num(get(r.case(mm, lc))))
-            c.number_format = "0.0000" if not unit else ("#,##0" if unit == "kW" else "#,##0.0")
+            c.number_format = fmt
             c.border = style.BOX
         ws.cell(row=rr, column=len(cases) + 2, value=unit or None).border = style.BOX
         rr += 1

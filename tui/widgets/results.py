@@ -10,6 +10,7 @@ from rich.table import Table
 from rich.text import Text
 from textual.widgets import DataTable, Static
 
+from conveyor_calc.static.results import key_results
 from conveyor_calc.verdict import Verdict, describe
 
 from ..compute import KEY_RESULTS, Change, fmt
@@ -87,21 +88,10 @@ def summary_renderable(result: Any, changes: list[Change], flips: list[str], met
     return Group(*parts)
 
 
-METHOD_ROWS = (
-    ("Effective tension", "kN", lambda c: c.effective_tension_N / 1e3, 1),
-    ("  main resistance", "kN", lambda c: c.main_resistance_N / 1e3, 1),
-    ("  secondary", "kN", lambda c: c.secondary_resistance_N / 1e3, 1),
-    ("  special", "kN", lambda c: c.special_resistance_N / 1e3, 1),
-    ("  lift", "kN", lambda c: c.lift_resistance_N / 1e3, 1),
-    ("Equivalent f", "", lambda c: c.equivalent_f, 4),
-    ("Motor power", "kW", lambda c: c.motor_power_W / 1e3, 0),
-    ("T1 tight side", "kN", lambda c: c.T1_N / 1e3, 1),
-    ("T2 slack side", "kN", lambda c: c.T2_N / 1e3, 1),
-    ("Max tension", "kN", lambda c: c.max_tension_N / 1e3, 1),
-    ("Take-up force", "kN", lambda c: c.takeup_force_N / 1e3, 1),
-    ("Slip margin", "", lambda c: c.slip_margin, 2),
-    ("Belt safety factor", "", lambda c: c.belt_safety_factor, 2),
-)
+#: the rows of the methods side by side (the core's key results, by key)
+METHOD_ROWS = key_results("effective_tension", "main_resistance", "secondary_resistance", "special_resistance",
+                          "lift_resistance", "equivalent_f", "motor_power", "T1", "T2", "max_tension",
+                          "takeup_force", "slip_margin", "belt_safety_factor")
 
 
 def methods_renderable(result: Any, load_case: str = "full") -> Table:
@@ -113,8 +103,8 @@ def methods_renderable(result: Any, load_case: str = "full") -> Table:
     t.add_column("unit")
     for m in result.methods:
         t.add_column(m + (" (gov.)" if m == result.governing_method else ""), justify="right")
-    for label, unit, get, digits in METHOD_ROWS:
-        t.add_row(label, unit, *[fmt(get(result.case(m, lc)), digits) for m in result.methods])
+    for k in METHOD_ROWS:  # a part of a total (the resistances) indented under it
+        t.add_row(("  " if k.part_of else "") + k.short, k.unit, *[k.text(result.case(m, lc)) for m in result.methods])
     return t
 
 
