@@ -16,8 +16,14 @@ from openpyxl.chart.label import DataLabelList
 from openpyxl.chart.legend import LegendEntry
 from openpyxl.chart.shapes import GraphicalProperties
 from openpyxl.chart.text import RichText
+from openpyxl.drawing.spreadsheet_drawing import AbsoluteAnchor
+from openpyxl.drawing.xdr import XDRPoint2D, XDRPositiveSize2D
+from openpyxl.utils.units import cm_to_EMU
 from openpyxl.drawing.line import LineProperties
 from openpyxl.drawing.text import CharacterProperties, Font, Paragraph, ParagraphProperties
+
+#: the one coordinate along the conveyor on every chart: the chainage of the profile
+CHAINAGE_TITLE = "Chainage from the tail (m, horizontal, as in the profile): carry tail to head, return head to tail"
 
 #: line colours, in the order series are added (load cases, stations)
 PALETTE = ("1F4E78", "C55A11", "548235", "7030A0", "BF9000", "2E75B6", "C00000", "7F7F7F", "00B0F0", "FF66CC")
@@ -68,6 +74,23 @@ def nice_bounds(lo: float, hi: float, zero: bool = False, ticks: int = 6, min_sp
     return math.floor(lo / step + 1e-9) * step, math.ceil(hi / step - 1e-9) * step, step
 
 
+def step_format(fmt: str, step: float) -> str:
+    """``fmt`` with as many decimals as the axis step needs: under "#,##0" a 2.5 step would
+    label 2.5 and 7.5 as "3" and "8".
+
+    >>> step_format("#,##0", 2.5), step_format("0.00", 0.5), step_format("#,##0", 200.0), step_format("0", 0.25)
+    ('#,##0.0', '0.00', '#,##0', '0.00')
+    """
+    if fmt == "General" or not (math.isfinite(step) and step > 0):
+        return fmt
+    need = 0
+    while need < 6 and abs(step * 10 ** need - round(step * 10 ** need)) > 1e-6 * max(1.0, step * 10 ** need):
+        need += 1
+    head = fmt.split(";")[0]
+    have = len(head.split(".", 1)[1]) if "." in head else 0
+    return fmt if need <= have else head.split(".", 1)[0] + "." + "0" * need
+
+
 def _text(size: int = 900, bold: bool = False) -> RichText:
     cp = CharacterProperties(sz=size, b=bold, latin=Font(typeface="Calibri"))
     return RichText(p=[Paragraph(pPr=ParagraphProperties(defRPr=cp), endParaRPr=cp)])
@@ -99,6 +122,11 @@ def xy_chart(ws, title: str, x_title: str, y_title: str, lines: list[Line], *,
     station markers named by their labels)."""
     chart = ScatterChart()
     chart.title = title
+    # 12 pt bold, not the default 18 pt: a title on one line leaves the plot its height
+    for para in chart.title.tx.rich.p:
+        para.pPr = ParagraphProperties(defRPr=CharacterProperties(sz=1200, b=True))
+        for run in para.r or ():
+            run.rPr = CharacterProperties(sz=1200, b=True)
     chart.style = 2
     chart.scatterStyle = "lineMarker"
     chart.width = width_cm
@@ -112,8 +140,8 @@ def xy_chart(ws, title: str, x_title: str, y_title: str, lines: list[Line], *,
         axis.majorTickMark = "out"
         axis.minorTickMark = "none"
         axis.tickLblPos = "low"
-    chart.x_axis.number_format = x_format
-    chart.y_axis.number_format = y_format
+    chart.x_axis.number_format = step_format(x_format, x_bounds[2]) if x_bounds else x_format
+    chart.y_axis.number_format = step_format(y_format, y_bounds[2]) if y_bounds else y_format
     chart.y_axis.majorGridlines = ChartLines(spPr=GraphicalProperties(ln=LineProperties(solidFill="D9D9D9")))
     chart.x_axis.majorGridlines = ChartLines(spPr=GraphicalProperties(ln=LineProperties(solidFill="EDEDED")))
     if x_bounds:
@@ -151,6 +179,15 @@ def xy_chart(ws, title: str, x_title: str, y_title: str, lines: list[Line], *,
     if legend_entries is not None and legend_entries < len(lines):
         chart.legend.legendEntry = [LegendEntry(idx=k, delete=True) for k in range(legend_entries, len(lines))]
     return chart
+
+
+def anchor_at(x_pt: float, y_pt: float, width_cm: float, height_cm: float) -> AbsoluteAnchor:
+    """An anchor ``x_pt``, ``y_pt`` from the sheet's top left corner. The rows are as high in
+    Excel as in LibreOffice, the columns are not (a column's width is in digits of the
+    default font, and the font may be another), so a chart placed by a cell would move with
+    the font; placed here, charts in a row sit side by side, in either."""
+    return AbsoluteAnchor(pos=XDRPoint2D(x=int(x_pt * 12700), y=int(y_pt * 12700)),
+                          ext=XDRPositiveSize2D(cx=cm_to_EMU(width_cm), cy=cm_to_EMU(height_cm)))
 
 
 def place(ws, chart: ScatterChart, anchor: str) -> None:
