@@ -26,19 +26,16 @@ from ..model.design import G, Design
 from ..static.results import StaticResult, key_results
 from ..verdict import Verdict, describe
 from . import style
+from .style import FAIL_FILL, FAIL_FONT, PASS_FILL, PASS_FONT
 
 LEFT, RIGHT, CENTER = Alignment(horizontal="left"), Alignment(horizontal="right"), Alignment(horizontal="center")
 WRAP_LEFT = Alignment(horizontal="left", vertical="top", wrap_text=True)
-PASS_FILL = PatternFill("solid", fgColor="C6EFCE")
-PASS_FONT = Font(name=style.FONT, color="006100", bold=True)
-FAIL_FILL = PatternFill("solid", fgColor="FFC7CE")
-FAIL_FONT = Font(name=style.FONT, color="9C0006", bold=True)
 BIG_PASS = Font(name=style.FONT, color="006100", bold=True, size=13)
 BIG_FAIL = Font(name=style.FONT, color="9C0006", bold=True, size=13)
 LABEL_FONT = Font(name=style.FONT, color="595959")
 
 #: column widths: left panel A-D, a gap E, right panel F-L
-WIDTHS = {"A": 28, "B": 11, "C": 10, "D": 11, "E": 2, "F": 28, "G": 10, "H": 10, "I": 10, "J": 10, "K": 10, "L": 8}
+WIDTHS = {"A": 30, "B": 11, "C": 10, "D": 11, "E": 2, "F": 28, "G": 10, "H": 10, "I": 10, "J": 10, "K": 10, "L": 8}
 LAST_COL = 12
 #: the full-width table columns (the gap E left out)
 FULL = (1, 2, 3, 4, 6, 7, 8, 9, 10, 11, 12)
@@ -336,7 +333,7 @@ def fill_summary(ws, design: Design, result: StaticResult, v: Verdict,
         right.row = mc.row
     page1_end = max(left.row, right.row)
     ws.row_breaks.append(Break(id=page1_end))
-    row = page1_end + 1
+    row = page1_end + 2  # a blank row under the title rows page 2 repeats, as on page 1
     top = row
 
     # -- page 2, left: take-up and idlers; right: drives and brakes

@@ -1,9 +1,10 @@
 """Write the results into a workbook: result sheets with native charts.
 
 The result sheets are made by a registry of sheet writers, one per kind of result
-(:data:`RESULT_WRITERS`): the design summary, the static tensions, the checks and, when
-dynamic results are given, one sheet per scenario (:func:`write_dynamic_sheet`). Each
-writer adds its sheets to the workbook and returns their names.
+(:data:`RESULT_WRITERS`): the design summary (its content: :mod:`.report`), the static
+tensions, the checks and, when dynamic results are given, one sheet per scenario (its
+content: :mod:`.dynamic_sheets`). Each writer adds its sheets to the workbook and returns
+their names.
 
 Re-running replaces only the result sheets (those listed in the workbook's
 ``conveyor_calc.result_sheets`` property or marked in cell A3): input sheets, the user's
@@ -26,7 +27,7 @@ import pandas as pd
 from openpyxl import Workbook
 from openpyxl.formatting.rule import CellIsRule
 from openpyxl.packaging.custom import StringProperty
-from openpyxl.styles import Alignment, Font, PatternFill
+from openpyxl.styles import Alignment
 from openpyxl.utils import get_column_letter
 
 from ..model.build import design_to_dict
@@ -34,6 +35,9 @@ from ..model.design import Design
 from ..model.errors import Problem
 from ..static.results import StaticResult, key_results
 from . import charts, files, quickload, style
+from .charts import CHAINAGE_TITLE
+from .dynamic_sheets import dynamic_frames, dynamic_sheet_name, scenario_names, write_dynamic_sheet
+from .style import FAIL_FILL, FAIL_FONT, PASS_FILL, PASS_FONT
 from .layout import INFO_SHEET, INPUT_SHEETS
 from .quickload import MARKER, PROPERTY
 from .template import filled_template
@@ -43,13 +47,8 @@ from .template import filled_template
 SUMMARY_SHEET = "Design Summary"
 STATIC_SHEET = "Static Tensions"
 CHECKS_SHEET = "Checks"
-DYNAMIC_PREFIX = "Dyn "
 
-LEFT, RIGHT, CENTER = Alignment(horizontal="left"), Alignment(horizontal="right"), Alignment(horizontal="center")
-PASS_FILL = PatternFill("solid", fgColor="C6EFCE")
-PASS_FONT = Font(name=style.FONT, color="006100", bold=True)
-FAIL_FILL = PatternFill("solid", fgColor="FFC7CE")
-FAIL_FONT = Font(name=style.FONT, color="9C0006", bold=True)
+CENTER = Alignment(horizontal="center")
 
 LOAD_CASE_TITLES = {"full": "Full load", "empty": "Empty belt", "inclines_loaded": "Inclines loaded",
                     "declines_loaded": "Declines loaded"}
@@ -309,49 +308,6 @@ def _num(v: Any) -> Any:
     return f
 
 
-class _Rows:
-    """Writes label / value / unit rows from ``row`` down."""
-
-    def __init__(self, ws, row: int, width: int = 3):
-        self.ws = ws
-        self.row = row
-        self.width = width
-
-    def section(self, title: str, headings: tuple[str, ...] = ("Value", "Unit"), tall: bool = False) -> None:
-        self.row += 1
-        style.block_title(self.ws, self.row, title, self.width, headings)
-        if tall:
-            for j in range(2, len(headings) + 2):
-                self.ws.cell(row=self.row, column=j).alignment = style.CENTER_WRAP
-            self.ws.row_dimensions[self.row].height = 48
-        self.row += 1
-
-    def kv(self, label: str, value: Any, unit: str = "", fmt: str | None = None) -> None:
-        ws = self.ws
-        ws.cell(row=self.row, column=1, value=label).border = style.BOX
-        c = ws.cell(row=self.row, column=2, value=_num(value) if not isinstance(value, str) else value)
-        c.border = style.BOX
-        if fmt and not isinstance(value, str):
-            c.number_format = fmt
-        c.alignment = LEFT if isinstance(value, str) else RIGHT
-        u = ws.cell(row=self.row, column=3, value=unit or None)
-        u.border = style.BOX
-        self.row += 1
-
-    def multi(self, label: str, values: list[Any], unit: str = "", fmt: str | None = None) -> None:
-        ws = self.ws
-        ws.cell(row=self.row, column=1, value=label).border = style.BOX
-        for j, v in enumerate(values, start=2):
-            c = ws.cell(row=self.row, column=j, value=_num(v) if not isinstance(v, str) else v)
-            c.border = style.BOX
-            if fmt and not isinstance(v, str):
-                c.number_format = fmt
-            c.alignment = RIGHT
-        u = ws.cell(row=self.row, column=len(values) + 2, value=unit or None)
-        u.border = style.BOX
-        self.row += 1
-
-
 def _cases(result: StaticResult) -> list[tuple[str, str]]:
     """(method, load case) in the order of the side-by-side tables: load case, then method."""
     return [(m, lc) for lc in result.load_cases for m in result.methods if (m, lc) in result.cases]
@@ -393,8 +349,6 @@ def verdict_of(ctx: ResultContext):
 
 
 # -- Static Tensions -------------------------------------------------------------------------
-#: the one coordinate along the conveyor on every chart: the chainage of the profile
-CHAINAGE_TITLE = "Chainage from the tail (m, horizontal, as in the profile): carry tail to head, return head to tail"
 
 
 def _chart_helpers(ws, col: int, row: int, d: Design, r: StaticResult, gov: str, lc: str):
@@ -416,6 +370,7 @@ def _chart_helpers(ws, col: int, row: int, d: Design, r: StaticResult, gov: str,
     style.block_title(ws, row, "Chart lines", 3, col=col)
     for j, h in enumerate(("Line", "Chainage (m)", "Tension (kN)")):
         style.header_cell(ws, row + 1, col + j, h)
+    style.wrap_row(ws, row + 1, range(col, col + 3), vertical="center")
     rr = row + 2
     limits = []
     for title, y, color in rows:
@@ -423,6 +378,7 @@ def _chart_helpers(ws, col: int, row: int, d: Design, r: StaticResult, gov: str,
             ws.cell(row=rr, column=col, value=title)
             ws.cell(row=rr, column=col + 1, value=x).number_format = "#,##0"
             ws.cell(row=rr, column=col + 2, value=_num(y)).number_format = "#,##0.0"
+            style.wrap_row(ws, rr, (col,), also=(col + 1, col + 2))
             rr += 1
         limits.append((title, col + 1, col + 2, rr - 2, rr - 1, color))
     rr += 1
@@ -430,18 +386,31 @@ def _chart_helpers(ws, col: int, row: int, d: Design, r: StaticResult, gov: str,
     rr += 1
     labels = []
     seen: set[str] = set()
+    span = max(c_hi - c_lo, 1e-9)
+    t_max = max(float(case.tension_N.max()), 1e-9)
     for n in nodes:
         name = n.name.removesuffix(" in").removesuffix(" out") if n.pulley is not None else n.name
         generic = len(name) >= 2 and name[0] in "CR" and name[1:].isdigit()
         if generic or name in seen:
             continue
         seen.add(name)
+        t = float(case.tension_N[n.index])
+        near = next((k for k, (_, x, y, _) in enumerate(labels)
+                     if abs(x - n.chainage_m) < 0.03 * span and abs(y - t) < 0.05 * t_max), None)
+        if near is not None:
+            # two stations within a label's width of each other (the tail and the loading point
+            # 10 m on): one label naming both, not two printed over each other
+            title, x, y, at = labels[near]
+            labels[near] = (f"{title} / {name}", x, y, at)
+            ws.cell(row=at, column=col, value=labels[near][0])
+            continue
         ws.cell(row=rr, column=col, value=name)
         ws.cell(row=rr, column=col + 1, value=n.chainage_m).number_format = "#,##0"
-        ws.cell(row=rr, column=col + 2, value=_num(case.tension_N[n.index] / 1e3)).number_format = "#,##0.0"
-        labels.append((name, col + 1, col + 2, rr))
+        ws.cell(row=rr, column=col + 2, value=_num(t / 1e3)).number_format = "#,##0.0"
+        labels.append((name, n.chainage_m, t, rr))
         rr += 1
-    return limits, labels
+    return limits, [(title, col + 1, col + 2, at) for title, _, _, at in labels]
+
 
 def _distances(result: StaticResult) -> list[float]:
     out = [0.0] * len(result.loop.nodes)
@@ -461,6 +430,12 @@ def write_static_sheet(wb: Workbook, ctx: ResultContext) -> list[str]:
     dist = _distances(r)
     chart_rows = 24
     row = 5 + chart_rows
+    # the widths first: the heights of the wrapped heads follow from them. Column A holds the
+    # stations and the quantities of the resistances ("Effective tension F_U, running")
+    widths = {1: 28, 2: 14, 3: 13, 4: 13, 5: 15}
+    for j in range(1, 6 + max(len(cases), 8) + 1):
+        ws.column_dimensions[get_column_letter(j)].width = widths.get(j, 14)
+    keep: list[tuple[int, int]] = [(4, 4 + chart_rows)]  # the charts whole on the first page
 
     # station tensions, running then starting, methods side by side within each load case
     first_cols = ("Station", "Strand", "Chainage (m)", "Elevation (m)", "Distance along the belt (m)")
@@ -474,7 +449,8 @@ def write_static_sheet(wb: Workbook, ctx: ResultContext) -> list[str]:
             style.header_cell(ws, head, j, h)
         for j, (mm, lc) in enumerate(cases, start=len(first_cols) + 1):
             style.header_cell(ws, head, j, _case_title(r, mm, lc))
-        ws.row_dimensions[head].height = 45
+        style.wrap_row(ws, head, range(1, ncol + 1), vertical="center")
+        keep += [(row, head + 3), (row, head + len(nodes))]  # whole, else its title not alone
         first = head + 1
         for i, n in enumerate(nodes):
             rr = first + i
@@ -500,24 +476,29 @@ def write_static_sheet(wb: Workbook, ctx: ResultContext) -> list[str]:
     for j, (mm, lc) in enumerate(cases, start=2):
         style.header_cell(ws, head, j, _case_title(r, mm, lc))
     style.header_cell(ws, head, len(cases) + 2, "Unit")
-    ws.row_dimensions[head].height = 32
+    style.wrap_row(ws, head, range(1, len(cases) + 3), vertical="center")
     rr = head + 1
-    parts = sorted({k for mm, lc in cases for k in r.case(mm, lc).main_breakdown_N})
+    # the parts of the main resistance of the methods that model it in parts (ISO 5048's one
+    # part, "main", is the main resistance itself)
+    parts = sorted({k for mm, lc in cases if len(r.case(mm, lc).main_breakdown_N) > 1
+                    for k in r.case(mm, lc).main_breakdown_N})
     main, *rest = key_results("main_resistance", "secondary_resistance", "special_resistance", "lift_resistance",
                               "effective_tension", "power_at_pulley", "motor_power", "equivalent_f")
     lines = [(main.label, main.value, main.unit, main.number_format)]
-    if len(parts) > 1:  # the parts of the main resistance of the methods that model it in parts
-        lines += [(f"  of which {k.replace('_', ' ')}", (lambda k: lambda c: c.main_breakdown_N.get(k, math.nan) / 1e3)(k),
-                   "kN", main.number_format) for k in parts]
+    lines += [(f"  of which {k.replace('_', ' ')}",
+               (lambda k: lambda c: c.main_breakdown_N.get(k, math.nan) / 1e3 if len(c.main_breakdown_N) > 1
+                else math.nan)(k), "kN", main.number_format) for k in parts]
     lines += [(k.label, k.value, k.unit, k.number_format) for k in rest]
     for label, get, unit, fmt in lines:
         ws.cell(row=rr, column=1, value=label).border = style.BOX
+        style.wrap_row(ws, rr, (1,), also=range(2, len(cases) + 3))
         for j, (mm, lc) in enumerate(cases, start=2):
             c = ws.cell(row=rr, column=j, value=_num(get(r.case(mm, lc))))
             c.number_format = fmt
             c.border = style.BOX
         ws.cell(row=rr, column=len(cases) + 2, value=unit or None).border = style.BOX
         rr += 1
+    keep.append((row, rr - 1))  # a short table: whole on a page
     row = rr + 1
 
     # per-segment resistances, one table per load case, methods side by side
@@ -537,7 +518,8 @@ def write_static_sheet(wb: Workbook, ctx: ResultContext) -> list[str]:
                 label = q.removesuffix("_kN").replace("_", " ").capitalize()
                 style.header_cell(ws, head, j, f"{label}, {METHOD_TITLES.get(mm, mm)}" if len(methods) > 1 else label)
                 j += 1
-        ws.row_dimensions[head].height = 32
+        style.wrap_row(ws, head, range(1, ncol + 1), vertical="center")
+        keep += [(row, head + 3), (row, head + len(base))]  # whole, else its title not alone
         for i in range(len(base)):
             rr = head + 1 + i
             for jj, key in enumerate(("from", "to", "strand", "length_m", "rise_m"), start=1):
@@ -562,6 +544,7 @@ def write_static_sheet(wb: Workbook, ctx: ResultContext) -> list[str]:
     gov = r.governing_method
     case_col = {mc: len(first_cols) + 1 + k for k, mc in enumerate(cases)}
     lc_full = "full" if "full" in r.load_cases else r.load_cases[0]
+    printed_end = row - 2  # the last table printed: the charts' own small tables below stay on the sheet
     aux = _chart_helpers(ws, 1, row + 1, d, r, gov, lc_full)
     lines_ = []
     tmax = 0.0
@@ -598,6 +581,18 @@ def write_static_sheet(wb: Workbook, ctx: ResultContext) -> list[str]:
                 f"limit lines: least tension for sag, allowed tension (breaking strength / required safety factor)"
                 + "".join(f"; {lim[0]} = {y:,.0f} kN, far above the tensions: off the chart" for lim, y in off_scale))
     ws["A4"].font = style.HEAD_FONT
+    # printed: the tables and the charts (the methods compared right of the first chart)
+    charts_right = (26.0 + (17.0 if len(r.methods) > 1 else 0.0)) / 2.54 * 96 + 16
+    last_col = max(14, 5 + len(cases))
+    while sum(style.column_px(ws, c) for c in range(1, last_col + 1)) < charts_right:
+        last_col += 1
+    # the line over the charts runs on over the empty cells right of it; longer than the page (a
+    # limit off the chart named in it), it wraps across the page (merged only then: the user may
+    # keep a note in row 4 of a copy of this sheet)
+    page_chars = sum(style.column_px(ws, c) for c in range(1, last_col + 1)) / style.DIGIT_PX
+    if style.text_lines(ws["A4"].value, page_chars, bold=True) > 1:
+        ws.merge_cells(start_row=4, start_column=1, end_row=4, end_column=last_col)
+        style.wrap_row(ws, 4, (1,), {1: page_chars})
     chart = charts.xy_chart(
         ws, f"{d.conveyor.name}: belt tension by load case, {METHOD_TITLES.get(gov, gov)} (governing)",
         CHAINAGE_TITLE, "Belt tension (kN)", lines_, x_bounds=x_bounds,
@@ -617,13 +612,14 @@ def write_static_sheet(wb: Workbook, ctx: ResultContext) -> list[str]:
                                  CHAINAGE_TITLE, "Belt tension (kN)", mlines, x_bounds=x_bounds,
                                  y_bounds=charts.nice_bounds(0.0, mmax, zero=True), width_cm=17.0, height_cm=12.5,
                                  x_format="#,##0", y_format="#,##0")
-        ws.add_chart(chart2, "J5")
-    widths = {1: 16, 2: 12, 3: 13, 4: 13, 5: 15}
-    for j in range(1, 6 + max(len(cases), 8) + 1):
-        ws.column_dimensions[get_column_letter(j)].width = widths.get(j, 14)
+        # beside the first chart whatever width the columns take in the printer's font
+        # (anchored to a cell, the first chart hid a third of it in Excel)
+        chart2.anchor = charts.anchor_at(26.0 / 2.54 * 72 + 12, style.rows_pt(ws, 1, 4), 17.0, 12.5)
+        ws.add_chart(chart2)
     ws.freeze_panes = "A4"
     style.print_setup(ws, landscape=True)
-    ws.print_area = f"A1:{get_column_letter(max(14, 5 + len(cases)))}{ws.max_row}"
+    ws.print_area = f"A1:{get_column_letter(last_col)}{printed_end}"
+    style.paginate(ws, printed_end, last_col, keep)
     return [STATIC_SHEET]
 
 
@@ -642,14 +638,22 @@ def write_checks_sheet(wb: Workbook, ctx: ResultContext) -> list[str]:
     ws["A5"].fill = FAIL_FILL if not v.passed else PASS_FILL
     heads = ("Check", "Load case or scenario", "Method", "Where", "Value", "Unit", "Rule", "Result")
     ncol = len(heads)
+    # the widths first: the wrapped rows' heights follow from them. The check's name, its place
+    # and its rule wrap (the curve checks' are long); the rest fits its column
+    widths = dict(zip(range(1, ncol + 1), (46, 16, 11, 36, 14, 6, 40, 8)))
+    for col, w in widths.items():
+        ws.column_dimensions[get_column_letter(col)].width = w
+    page_width = sum(widths.values())
     ws.merge_cells(start_row=5, start_column=1, end_row=5, end_column=ncol)
-    ws["A5"].alignment = Alignment(wrap_text=True, vertical="top")
-    ws.row_dimensions[5].height = 15 * max(1, math.ceil(len(ws["A5"].value) / 150))
+    style.wrap_row(ws, 5, (1,), {1: page_width})
+    keep: list[tuple[int, int]] = []
 
     def table(row: int, title: str, checks) -> int:
         style.block_title(ws, row, title, ncol)
         for j, h in enumerate(heads, start=1):
             style.header_cell(ws, row + 1, j, h)
+        style.wrap_row(ws, row + 1, range(1, ncol + 1), vertical="center")
+        keep.append((row, row + 1 + min(3, len(checks))))  # the title and the head not alone at a page's foot
         first = row + 2
         for i, ch in enumerate(checks):
             rr = first + i
@@ -665,6 +669,7 @@ def write_checks_sheet(wb: Workbook, ctx: ResultContext) -> list[str]:
                     c.alignment = CENTER
                 if not ch.passed and j == 1:
                     c.font = FAIL_FONT
+            style.wrap_row(ws, rr, (1, 4, 7), also=(2, 3, 5, 6, 8))
         last = first + max(len(checks), 1) - 1
         rng = f"H{first}:H{last}"
         ws.conditional_formatting.add(rng, CellIsRule(operator="equal", formula=['"PASS"'], fill=PASS_FILL,
@@ -681,76 +686,32 @@ def write_checks_sheet(wb: Workbook, ctx: ResultContext) -> list[str]:
     others = [c for c in others if not c.passed] + [c for c in others if c.passed]
     if others:
         row = table(row, "Checks of the other methods, for comparison (they do not decide the verdict)", others)
+    last = row - 2
     if r.warnings:
         style.block_title(ws, row, "Assumed defaults used and notes (the warnings of the run), in full", ncol)
+        keep.append((row, row + 1))
         row += 1
         for w in r.warnings:
             ws.merge_cells(start_row=row, start_column=1, end_row=row, end_column=ncol)
-            c = ws.cell(row=row, column=1, value=w)
-            c.alignment = Alignment(wrap_text=True, vertical="top")
-            ws.row_dimensions[row].height = 15 * max(1, math.ceil(len(w) / 150))
+            ws.cell(row=row, column=1, value=w)
+            style.wrap_row(ws, row, (1,), {1: page_width})
             row += 1
-    for col, w in zip("ABCDEFGH", (38, 18, 11, 36, 11, 6, 11, 8)):
-        ws.column_dimensions[col].width = w
+        last = row - 1
     ws.freeze_panes = "A9"
     style.print_setup(ws, landscape=True)
     ws.print_title_rows = "1:2"
-    ws.print_area = f"A1:H{row}"
+    ws.print_area = f"A1:H{last}"
+    style.paginate(ws, last, ncol, keep)
     return [CHECKS_SHEET]
 
 
-# -- dynamic scenarios -------------------------------------------------------------------------
-def dynamic_frames(dynamic_results: Any) -> list[tuple[str, pd.DataFrame, pd.DataFrame]]:
-    """(scenario name, time series, envelope) for each scenario in ``dynamic_results``.
-
-    Accepted shapes (the dynamic FEM's result type is not fixed yet): a mapping
-    ``name -> (time_series, envelope)``; a mapping or list of objects with
-    ``time_series_frame()`` and ``envelope_frame()`` (and ``name`` for a list).
-    """
-    if dynamic_results is None:
-        return []
-    items = dynamic_results.items() if hasattr(dynamic_results, "items") else \
-        [(getattr(x, "name", f"scenario {i + 1}"), x) for i, x in enumerate(dynamic_results)]
-    out = []
-    for name, res in items:
-        if isinstance(res, (tuple, list)) and len(res) == 2:
-            ts, env = res
-        elif hasattr(res, "time_series_frame") and hasattr(res, "envelope_frame"):
-            ts, env = res.time_series_frame(), res.envelope_frame()
-        else:
-            # a result the writer cannot show must not vanish from the workbook unnoticed
-            raise TypeError(f"dynamic result {name!r} ({type(res).__name__}) has neither "
-                            "(time_series, envelope) frames nor time_series_frame()/envelope_frame()")
-        out.append((str(name), ts, env))
-    return out
-
-
-def dynamic_sheet_name(name: str, taken: set[str]) -> str:
-    bad = '[]:*?/\\'
-    clean = "".join("_" if ch in bad else ch for ch in name).strip("'")
-    base = (DYNAMIC_PREFIX + clean)[:31]
-    out, k = base, 2
-    while out in taken:
-        suffix = f" ({k})"
-        out = base[:31 - len(suffix)] + suffix
-        k += 1
-    return out
-
-
-def _scenario_names(dynamic_results: Any) -> list[str]:
-    if dynamic_results is None:
-        return []
-    if hasattr(dynamic_results, "items"):
-        return [str(k) for k in dynamic_results]
-    return [str(getattr(x, "name", f"scenario {i + 1}")) for i, x in enumerate(dynamic_results)]
-
-
+# -- dynamic scenarios (the sheet itself: dynamic_sheets.py) -----------------------------------
 def dynamic_sheet_names(dynamic_results: Any) -> list[str]:
     """The sheet of each scenario, unique among the result sheets (never chosen to dodge a
     user's sheet: a clash with one is reported)."""
     taken = {SUMMARY_SHEET, STATIC_SHEET, CHECKS_SHEET}
     out = []
-    for name in _scenario_names(dynamic_results):
+    for name in scenario_names(dynamic_results):
         sheet = dynamic_sheet_name(name, taken)
         taken.add(sheet)
         out.append(sheet)
@@ -768,196 +729,3 @@ def write_dynamic_sheets(wb: Workbook, ctx: ResultContext) -> list[str]:
         write_dynamic_sheet(ws, name, ts, env, [c for c in checks if c.scenario == name])
         names.append(sheet)
     return names
-
-
-_QUANTITIES = {
-    "tension_kN": ("Belt tension", "kN", "#,##0"),
-    "velocity_m_s": ("Belt velocity", "m/s", "0.00"),
-    "takeup_travel_m": ("Take-up travel", "m", "0.00"),
-    "takeup_force_kN": ("Take-up force", "kN", "#,##0"),
-    "drive_torque_kNm": ("Drive torque", "kN·m", "#,##0"),
-    "power_kW": ("Power", "kW", "#,##0"),
-    "acceleration_m_s2": ("Acceleration", "m/s²", "0.00"),
-    "displacement_m": ("Displacement", "m", "0.00"),
-}
-
-
-def _quantity(column: str) -> tuple[str, str, str | None]:
-    """``"tension_kN@tail"`` -> ("tension_kN", title with unit, "tail")."""
-    q, _, station = column.partition("@")
-    return q, q, station or None
-
-
-def _qtitle(q: str) -> tuple[str, str, str]:
-    if q in _QUANTITIES:
-        return _QUANTITIES[q]
-    name, _, unit = q.rpartition("_")
-    if not name:
-        return q.replace("_", " ").capitalize(), "", "General"
-    return name.replace("_", " ").capitalize(), unit.replace("_", "/"), "General"
-
-
-def from_the_tail(env: pd.DataFrame) -> pd.DataFrame:
-    """The envelope rows in the order of the static chart: from the tail along the carry
-    strand to the head, then the return strand back to the tail (the model may number its
-    elements from elsewhere, e.g. the take-up)."""
-    if "strand" not in env.columns or not len(env):
-        return env
-    carry = (env["strand"].astype(str) == "carry").to_numpy()
-    if carry.all() or not carry.any():
-        return env
-    starts = [i for i in range(len(env)) if carry[i] and not carry[i - 1]]
-    if not starts:
-        return env
-    k = starts[0]
-    order = list(range(k, len(env))) + list(range(k))
-    return env.iloc[order].reset_index(drop=True)
-
-
-def write_dynamic_sheet(ws, name: str, frame_time_series: pd.DataFrame, frame_envelope: pd.DataFrame,
-                        checks=()) -> None:
-    """Fill ``ws`` with one dynamic scenario: summary, time series, envelope, and their charts.
-
-    ``frame_time_series``: column ``time_s`` then columns ``<quantity>@<station>``
-    (``tension_kN@tail``, ``velocity_m_s@drive 1``) and station-less ones
-    (``takeup_travel_m``). ``frame_envelope``: ``station``, ``distance_m``,
-    ``max_tension_kN``, ``min_tension_kN``, ``static_tension_kN``. Charts: tension and
-    velocity against time at each station, take-up travel against time, the envelope
-    along the belt (and one chart for any other quantity).
-    """
-    ts = frame_time_series.reset_index(drop=True)
-    env = from_the_tail(frame_envelope.reset_index(drop=True))
-    if "time_s" not in ts.columns:
-        raise ValueError("the time-series frame needs a 'time_s' column")
-    for col in ("station", "distance_m", "max_tension_kN", "min_tension_kN"):
-        if col not in env.columns:
-            raise ValueError(f"the envelope frame needs a {col!r} column")
-    if ws["A1"].value is None:
-        style.title_band(ws, f"Dynamic scenario {name}", "")
-    ws["A4"] = f"Scenario: {name}"
-    ws["A4"].font = style.HEAD_FONT
-
-    # summary
-    rows = _Rows(ws, 4, 3)
-    rows.section("Summary")
-    t = ts["time_s"].astype(float)
-    rows.kv("Simulated time", float(t.max() - t.min()) if len(t) else 0.0, "s", "0.0")
-    tmax_i = env["max_tension_kN"].astype(float).idxmax() if len(env) else None
-    tmin_i = env["min_tension_kN"].astype(float).idxmin() if len(env) else None
-    if tmax_i is not None:
-        from .report import where_text
-        rows.kv(f"Largest tension, at {where_text(env, tmax_i, True)}", float(env.loc[tmax_i, "max_tension_kN"]),
-                "kN", "#,##0.0")
-        rows.kv(f"Least tension, at {where_text(env, tmin_i, True)}", float(env.loc[tmin_i, "min_tension_kN"]),
-                "kN", "#,##0.0")
-    travel_cols = [c for c in ts.columns if c.split("@")[0] == "takeup_travel_m"]
-    for c in travel_cols:
-        rows.kv("Take-up travel, largest / least", f"{ts[c].max():.3f} / {ts[c].min():.3f}", "m")
-    if checks:
-        rows.width = 4
-        rows.section("Checks of this scenario", ("Value", "Rule", "Result"))
-        for ch in checks:
-            rows.multi(ch.name, [ch.value, f"{ch.rule} {ch.unit}".strip(), "PASS" if ch.passed else "FAIL"], "", "0.00")
-            res = ws.cell(row=rows.row - 1, column=4)
-            res.fill, res.font = (PASS_FILL, PASS_FONT) if ch.passed else (FAIL_FILL, FAIL_FONT)
-            res.alignment = CENTER
-    summary_end = rows.row
-
-    # charts on top, tables below
-    groups: dict[str, list[str]] = {}
-    for c in ts.columns[1:]:
-        q, _, _ = _quantity(c)
-        groups.setdefault(q, []).append(c)
-    n_charts = len(groups) + 1
-    chart_top = summary_end + 1
-    chart_rows = 22
-    grid_rows = (n_charts + 1) // 2
-    table_row = chart_top + grid_rows * chart_rows + 1
-
-    # time-series table
-    style.block_title(ws, table_row, "Time series", len(ts.columns))
-    head = table_row + 1
-    for j, c in enumerate(ts.columns, start=1):
-        q, _, station = _quantity(c)
-        title, unit, _ = _qtitle(q) if c != "time_s" else ("Time", "s", "0.00")
-        style.header_cell(ws, head, j, f"{title}{' at ' + station if station else ''} ({unit})" if unit else title)
-    ws.row_dimensions[head].height = 45
-    first = head + 1
-    values = ts.to_numpy()
-    for i in range(len(ts)):
-        for j in range(len(ts.columns)):
-            c = ws.cell(row=first + i, column=j + 1, value=_num(values[i, j]))
-            c.number_format = "0.000" if j == 0 else "#,##0.000"
-    last = first + max(len(ts), 1) - 1
-
-    # envelope table, to the right
-    env_col = len(ts.columns) + 2
-    env_cols = [c for c in ("station", "strand", "chainage_m", "distance_m", "max_tension_kN", "min_tension_kN",
-                            "static_tension_kN") if c in env.columns]
-    env_titles = {"station": "Station", "strand": "Strand", "chainage_m": "Chainage from the tail (m)",
-                  "distance_m": "Distance along the belt, as the model measures it (m)",
-                  "max_tension_kN": "Largest tension (kN)", "min_tension_kN": "Least tension (kN)",
-                  "static_tension_kN": "Static tension (kN)"}
-    style.block_title(ws, table_row, "Envelope along the belt", len(env_cols), col=env_col)
-    for j, c in enumerate(env_cols):
-        style.header_cell(ws, head, env_col + j, env_titles[c])
-    for i in range(len(env)):
-        for j, c in enumerate(env_cols):
-            v = env.iloc[i][c]
-            text = c in ("station", "strand")
-            cell = ws.cell(row=first + i, column=env_col + j, value=str(v) if text else _num(v))
-            if not text:
-                cell.number_format = "#,##0.0"
-    env_last = first + max(len(env), 1) - 1
-
-    # charts
-    x_bounds = charts.column_bounds(t, relative_span=0)
-    anchors = []
-    for k in range(n_charts):
-        col = 1 if k % 2 == 0 else 6
-        anchors.append(f"{get_column_letter(col)}{chart_top + (k // 2) * chart_rows}")
-    k = 0
-    order = sorted(groups, key=lambda q: (list(_QUANTITIES).index(q) if q in _QUANTITIES else 99, q))
-    for q in order:
-        cols = groups[q]
-        title, unit, fmt = _qtitle(q)
-        lines = []
-        vals = []
-        for c in cols:
-            j = list(ts.columns).index(c) + 1
-            _, _, station = _quantity(c)
-            lines.append(charts.Line(station or title, 1, j, first, last))
-            vals += list(ts[c].astype(float))
-        y_title = f"{title} ({unit})" if unit else title
-        where = "at the stations" if any(_quantity(c)[2] for c in cols) else ""
-        force_like = unit in ("kN", "kW", "kN·m") or q.startswith(("tension", "takeup_tension", "drive_force"))
-        chart = charts.xy_chart(ws, f"{name}: {title.lower()} {where}".strip(), "Time (s)", y_title, lines,
-                                x_bounds=x_bounds,
-                                y_bounds=charts.column_bounds(vals, zero=force_like,
-                                                              min_span=0.1 if unit in ("m", "m/s") else 0.0),
-                                width_cm=16.0, height_cm=10.5, x_format="0", y_format=fmt)
-        ws.add_chart(chart, anchors[k])
-        k += 1
-    env_lines = []
-    evals = []
-    colors = {"max_tension_kN": "C00000", "min_tension_kN": "2E75B6", "static_tension_kN": "7F7F7F"}
-    dashes = {"max_tension_kN": "solid", "min_tension_kN": "solid", "static_tension_kN": "dash"}
-    xkey = "chainage_m" if "chainage_m" in env_cols else "distance_m"
-    dcol = env_col + env_cols.index(xkey)
-    for c in ("max_tension_kN", "min_tension_kN", "static_tension_kN"):
-        if c in env_cols:
-            env_lines.append(charts.Line(env_titles[c].removesuffix(" (kN)"), dcol, env_col + env_cols.index(c), first,
-                                         env_last, color=colors[c], dash=dashes[c]))
-            evals += list(env[c].astype(float))
-    x_title = CHAINAGE_TITLE if xkey == "chainage_m" else "Distance along the belt (m), as the model measures it"
-    chart = charts.xy_chart(ws, f"{name}: tension envelope along the belt", x_title,
-                            "Belt tension (kN)", env_lines, x_bounds=charts.column_bounds(env[xkey], relative_span=0),
-                            y_bounds=charts.column_bounds(evals, zero=True), width_cm=16.0, height_cm=10.5,
-                            x_format="#,##0", y_format="#,##0")
-    ws.add_chart(chart, anchors[k])
-    ws.column_dimensions["A"].width = 40
-    for j in range(2, env_col + len(env_cols)):
-        ws.column_dimensions[get_column_letter(j)].width = 14
-    style.print_setup(ws, landscape=True)
-    # print the summary and the charts; the time series stay on the sheet, not on paper
-    ws.print_area = f"A1:K{table_row - 1}"

@@ -62,7 +62,7 @@ def test_a_constant_force_is_drawn_from_zero(tmp_path):
     out = tmp_path / "k.xlsx"
     write_results(None, out, design, result, {"braking": FakeScenario("braking", ())})
     ws = openpyxl.load_workbook(out)["Dyn braking"]
-    chart = next(c for c in ws._charts if "takeup tension" in c.title.tx.rich.p[0].r[0].t.lower())
+    chart = next(c for c in ws._charts if "take-up tension" in c.title.tx.rich.p[0].r[0].t.lower())
     assert chart.y_axis.scaling.min == 0.0 and chart.y_axis.scaling.max >= 300.0
     env = next(c for c in ws._charts if "envelope" in c.title.tx.rich.p[0].r[0].t)
     assert env.x_axis.title.tx.rich.p[0].r[0].t.startswith("Chainage from the tail")

@@ -134,7 +134,9 @@ def test_checks_sheet_and_summary_state_the_failing_dynamic_check(tmp_path, bc10
     assert any(t.startswith("FAIL  transient sag, carry (least tension) [braking]") for t in lines)
     assert "Dyn braking" in wb.sheetnames
     dyn = wb["Dyn braking"]
-    assert any(r[0] == "transient sag, carry (least tension)" and r[3] == "FAIL"
+    head = next(r for r in dyn.iter_rows(max_row=30, values_only=True) if r[0] == "Checks of this scenario")
+    result = head.index("Result")  # the scenario's checks say where they govern (column "Where")
+    assert any(r[0] == "transient sag, carry (least tension)" and r[result] == "FAIL"
                for r in dyn.iter_rows(max_row=30, values_only=True))
 
 

@@ -170,8 +170,9 @@ def test_tension_chart_is_native_with_axis_titles_and_legend(tmp_path, bc101):
     assert "Belt tension (kN)" in chart and "Chainage from the tail (m, horizontal, as in the profile)" in chart
     assert "<legend>" in chart and "<scatterChart>" in chart and "<legendPos val=\"b\"" in chart
     # four load cases, the starting tensions of full load, three limit lines (sag, allowed running and
-    # starting), then one marker series per named station (left out of the legend)
-    named = {"tail", "loading point", "concave curve", "drive 1", "drive 2", "take-up"}
+    # starting), then one marker series per named station (left out of the legend); the tail and the
+    # loading point 10 m on share one label
+    named = {"tail / loading point", "concave curve", "drive 1", "drive 2", "take-up"}
     assert chart.count("<ser>") == 8 + len(named)
     assert chart.count("<legendEntry>") == len(named)
     assert "'Static Tensions'!$C$" in chart  # x: the chainage column
