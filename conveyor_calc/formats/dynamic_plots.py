@@ -71,12 +71,30 @@ def _time_window(res) -> float:
     return t_end
 
 
+def event_groups(events: dict[str, float], t_max: float) -> list[tuple[float, list[str]]]:
+    """Events within 1 % of the time axis of each other share one marker and one label (a
+    trip and brakes that set without delay printed over each other).
+
+    >>> event_groups({"trip": 0.0, "brakes set": 0.0, "at rest": 14.4}, 20.0)
+    [(0.0, ['trip', 'brakes set']), (14.4, ['at rest'])]
+    """
+    groups: list[tuple[float, list[str]]] = []
+    for k, t in sorted(events.items(), key=lambda kv: kv[1]):
+        if t > t_max:
+            continue
+        if groups and t - groups[-1][0] <= 0.01 * t_max:
+            groups[-1][1].append(k)
+        else:
+            groups.append((t, [k]))
+    return groups
+
+
 def _events(ax, res, t_max: float) -> None:
-    for k, t in res.events.items():
-        if t <= t_max:
-            ax.axvline(t, color=EVENT_COLOURS.get(k, "0.5"), lw=0.8, ls=":")
-            ax.annotate(k, (t, 1.0), xycoords=("data", "axes fraction"), rotation=90, fontsize=7, va="top",
-                        ha="right", color=EVENT_COLOURS.get(k, "0.4"))
+    for t, names in event_groups(res.events, t_max):
+        colour = EVENT_COLOURS.get(names[0], "0.5")
+        ax.axvline(t, color=colour, lw=0.8, ls=":")
+        ax.annotate(", ".join(names), (t, 1.0), xycoords=("data", "axes fraction"), rotation=90, fontsize=7,
+                    va="top", ha="left" if t <= 0.01 * t_max else "right", color=EVENT_COLOURS.get(names[0], "0.4"))
 
 
 def _limit_lines(ax, res) -> None:
