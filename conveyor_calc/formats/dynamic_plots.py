@@ -195,7 +195,9 @@ def plot_drives(res, path: Path, title: str, t_max: float) -> Path:
         axs[0].plot(t, res.drive_torque_Nm[name] / 1e3, label=name, lw=lw, ls=ls)
         axs[1].plot(t, res.drive_power_W[name] / 1e3, label=name, lw=lw, ls=ls)
         axs[2].plot(t, res.drive_slip_travel_m.get(name, np.zeros_like(t)), label=name, lw=lw, ls=ls)
-    axs[0].set_ylabel("Torque at the motors (kN m)")
+    # the belt's pull on the pulley (the tension difference) at the motor shaft: the motors'
+    # torque while they run, the brakes' or holdbacks' once the belt is held
+    axs[0].set_ylabel("Shaft torque, motor side\n(motors + brakes) (kN m)")
     axs[1].set_ylabel("Power (kW)")
     axs[2].set_ylabel("Belt slip on the pulley (m)")
     axs[2].set_xlabel("Time (s)")
