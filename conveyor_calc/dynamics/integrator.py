@@ -1576,6 +1576,7 @@ def simulate(model: ChainModel, t_end: float, *, dt: float | None = None, cfl: f
     ctl.mass.flags.writeable = False
     ctl.table_index.flags.writeable = False
     slip_nodes = set(int(i) for i in dr_node)
+    kmax_of: list[float] = []  # steepest slope of each table, computed at the first table update
 
     def take_material(n):
         """Apply a controller's mass and table updates (see :class:`ControlState`)."""
@@ -1601,6 +1602,13 @@ def simulate(model: ChainModel, t_end: float, *, dt: float | None = None, cfl: f
             new = np.asarray(new, dtype=np.int64)
             if els.shape != new.shape or (new.size and (new.min() < 0 or new.max() >= len(model.tables))):
                 raise ValueError("table_update: one table index per element, within the model's tables")
+            # the stable step was taken with each element's own table: a new table may not be
+            # stiffer (the sag laws of one belt all tend to its EA; a 1 % margin for rounding)
+            if not kmax_of:
+                kmax_of.extend(_table_kmax(t) for t in model.tables)
+            k = np.asarray(kmax_of)
+            if np.any(k[new] > k[model.table_index[els]] * 1.01):
+                raise ValueError("table_update: a table stiffer than the one the stable time step was computed with")
             if credit and els.size:
                 q = (els + 1) % N
                 eps = np.ascontiguousarray(model.strain0[els] + (x[q] - x[els]) * inv_h[els])

@@ -208,3 +208,16 @@ def test_the_level_tables_span_empty_to_loaded_on_each_carry_span(bc101):
 def _cos_of(mesh, j):
     dz = mesh.node_elevation_m[j + 1] - mesh.node_elevation_m[j]
     return math.sqrt(max(1.0 - (dz / mesh.length_m[j]) ** 2, 0.0))
+
+
+def test_a_stiffer_table_than_the_step_was_taken_with_is_refused():
+    """The explicit step is stable for the tables it was computed with (h / c, c from the
+    steepest slope): a controller may not switch an element to a stiffer one."""
+    model = ChainModel(np.full(3, 100.0), np.full(2, 5.0), [TensionTable.linear(EA / 4), TensionTable.linear(EA)],
+                       table_index=[0, 0])
+
+    def stiffer(t, st):
+        st.table_update = ([1], [1])
+
+    with pytest.raises(ValueError, match="stiffer"):
+        simulate(model, 0.1, controller=stiffer, control_interval=0.01)
