@@ -979,10 +979,11 @@ def _collect(design: Design, scenario: Scenario, mesh: Mesh, sims: list[Simulati
         initial_tension_N=np.asarray(T0, dtype=float),
         material_history=ctl.tracker.history_frame() if getattr(ctl, "tracker", None) is not None else None)
     from ..static.design_checks.curves import transient_curve_checks
+    from ..static.design_checks.transitions import transient_transition_checks
     # the vertical-curve limits on the transient envelope: the paper's low tension at the
     # concave curve during braking becomes a check of the verdict
     curve_checks = [c if c.scenario else dataclasses.replace(c, scenario=scenario.name)
-                    for c in transient_curve_checks(design, res)]
+                    for c in transient_curve_checks(design, res) + transient_transition_checks(design, res)]
     res.checks = tuple(_checks(design, scenario, res)) + tuple(curve_checks)
     return res
 

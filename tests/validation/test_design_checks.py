@@ -459,3 +459,26 @@ def test_a_convex_kink_loads_one_idler_set_with_the_whole_deflection():
     # T x change on the set, the centre roll's share by belt width (l_c / B)
     assert kink.value - plain.value == pytest.approx(T * change * LC / B / 1e3, rel=0.02)
     assert not kink.passed  # 626 kN x 0.052 rad = 33 kN on one set
+
+
+def test_transient_transition_checks_hold_the_envelope_to_the_static_formulas(bc101):
+    """Over each given transition the largest transient tension against the edge limit with
+    the starting safety factor and the least against the centre going slack, by the formulas
+    of ISO 5293's geometry written out here; a peak that needs more than the head's length
+    fails, a trough at the tail that slackens the centre fails."""
+    d, _ = bc101
+    head, tail = d.pulleys[0], d.pulleys[-1]
+    assert head.transition_m and tail.transition_m
+    x = np.arange(0.0, 1820.0 + 1e-9, 5.0)
+    high = np.where(x > 1820.0 - head.transition_m, 1100.0, 400.0)   # a peak at the head
+    low = np.where(x < tail.transition_m, 5.0, 150.0)                # a trough at the tail
+    checks = {c.location: c for c in transitions.transient_transition_checks(d, _Envelope(x, low, high))}
+    m2 = 2 * S_W ** 3 * math.sin(LAM) ** 2 / (3 * B)
+    adm = 1.3 * 2500e3 / (2 / 3 * 6.7)  # edge limit x rating / starting safety factor, N/m
+    L_edge = math.sqrt(E * (H_EDGE ** 2 - m2) / (2 * (adm - 1100e3 / B)))
+    c = checks[head.name]
+    assert c.limit == pytest.approx(L_edge, rel=1e-9) and c.passed == (head.transition_m >= L_edge)
+    L_centre = math.sqrt(E * m2 / (2 * 5e3 / B))
+    c = checks[tail.name]
+    assert c.limit == pytest.approx(L_centre, rel=1e-9) and not c.passed
+    assert all(c.scenario == "synthetic" and c.name.endswith("transient") for c in checks.values())

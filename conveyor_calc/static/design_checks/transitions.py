@@ -29,6 +29,8 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from ..loop import CARRY
 from ..results import Check
 from .common import Context, centre_roll_m, fibre_heights, fmt_kN
@@ -118,4 +120,56 @@ def transition_checks(ctx: Context) -> list[Check]:
         rule = f">= {need:.1f} m ({why}, {state}{lifted})"
         out.append(Check(f"troughing transition, {key}", p.transition_m, need, "m", p.transition_m >= need, rule,
                          lc, ctx.method, location=p.name))
+    return out
+
+
+def transient_transition_checks(design, scenario) -> list[Check]:
+    """The troughing transitions on a dynamic scenario's tension envelope: over the length of
+    each given transition (from its terminal pulley to the first troughed set) the largest
+    transient tension against the edge limit with the starting (momentary) safety factor, and
+    the least against the centre going slack, by the same formulas as the static check:
+    the transition as built must be at least the longer of the two lengths they need.
+
+    A transient peak at the head (a start's drive force) or a trough of tension at the tail (a
+    stop's wave) is when a transition is most loaded; the static check sees only the running
+    and starting states. ``scenario`` as for :func:`.curves.transient_curve_checks` (its
+    ``envelope_frame()`` with ``chainage_m``, ``strand``, ``min_tension_kN``, ``max_tension_kN``).
+    Transitions whose length is not given are left to the static check's warning.
+    """
+    d = design
+    idl = d.carry_idlers
+    if idl.rolls == 1 or idl.trough_angle_rad <= 0:
+        return []
+    env = scenario.envelope_frame()
+    carry = env[env["strand"].astype(str) == CARRY]
+    if carry.empty:
+        return []
+    ch = carry["chainage_m"].to_numpy(dtype=float)
+    t_lo = carry["min_tension_kN"].to_numpy(dtype=float) * 1e3
+    t_hi = carry["max_tension_kN"].to_numpy(dtype=float) * 1e3
+    B, E = d.belt.width_m, d.belt.modulus_N_m
+    h, z_mean, z2 = fibre_heights(B, idl.rolls, idl.trough_angle_rad, centre_roll_m(d, idl))
+    s_start = d.criteria.start_safety_factor_required or 2.0 / 3.0 * d.criteria.belt_safety_factor_required
+    adm = d.criteria.edge_tension_limit * d.belt.rating_N_m / s_start
+    step = float(np.median(np.abs(np.diff(ch)))) if ch.size > 1 else 0.0
+    out = []
+    # the carry strand runs from the tail pulley (its least chainage) to the head (its largest)
+    for key, p, start, direction in (("head", d.pulleys[0], float(ch.max()), -1.0),
+                                     ("tail", d.pulleys[-1], float(ch.min()), 1.0)):
+        if p.transition_m is None:
+            continue
+        L = p.transition_m
+        into = (ch - start) * direction  # distance from the pulley into the transition
+        sel = (into >= -1e-9) & (into <= max(L, step) + 1e-9)
+        if not np.any(sel):
+            continue
+        T_max, T_min = float(t_hi[sel].max()), float(t_lo[sel].min())
+        m2 = mean_square_rise_m2(z_mean, z2, p.lift_m)
+        edge = transition_edge_m(E, h, m2, p.lift_m, T_max / B, adm)
+        centre = transition_centre_m(E, m2, p.lift_m, T_min / B)
+        need, why = (edge, f"edge at the transient peak {fmt_kN(T_max)}") if edge >= centre else \
+            (centre, f"centre slack at the transient low {fmt_kN(T_min)}")
+        out.append(Check(f"troughing transition, {key}: transient", L, need, "m", L >= need,
+                         f">= {need:.1f} m ({why})", scenario.load_case, getattr(scenario, "method", ""),
+                         scenario=scenario.name, location=p.name))
     return out
