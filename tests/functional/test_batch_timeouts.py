@@ -94,11 +94,16 @@ def scheduler_tasks(client) -> int:
 
 @pytest.fixture(scope="module")
 def no_scenarios(tmp_path_factory):
-    """short_horizontal without its scenarios: a design that runs in about a second."""
+    """short_horizontal without its scenarios: a design that runs in about a second; a bad
+    value; BC101 with hour-long scenarios (a slow design)."""
     d = tmp_path_factory.mktemp("designs")
     text = (SAMPLES / "short_horizontal.toml").read_text()
     (d / "quick.toml").write_text(text[:text.index("[[scenarios]]")])
     (d / "bad_value.toml").write_text(text.replace("width_mm = 1000", 'width_mm = "wide"'))
+    # BC101 with hour-long scenarios: minutes of work, so a timeout of 10 s stops it for sure
+    # while the quick design finishes well within it even on a loaded machine
+    bc = (SAMPLES / "bc101.toml").read_text().replace("duration_s = 60", "duration_s = 3600")
+    (d / "bc101.toml").write_text(bc.replace("duration_s = 90", "duration_s = 3600"))
     return d
 
 
@@ -151,17 +156,17 @@ def _check_batch_rows(code: int, out: Path, no_scenarios: Path, text: str, limit
     assert quick["verdict"] == ref["verdict"] and quick["failing_checks"] == ref["failing_checks"]
     # the console names the stopped design and its limit, and counts what happened
     assert "designs that did not run" in text
-    assert f"{SAMPLES / 'bc101.toml'} timeout stopped after {limit} s (--timeout)" in text
+    assert f"{no_scenarios / 'bc101.toml'} timeout stopped after {limit} s (--timeout)" in text
     assert "3 design(s): done 1, invalid 1, timeout 1;" in text
 
 
 def test_batch_timeout_on_the_local_pool(no_scenarios, tmp_path, capsys, monkeypatch):
     monkeypatch.setenv("COLUMNS", "250")  # the table of designs that did not run on one line each
     out = tmp_path / "o"
-    code = main(["batch", str(SAMPLES / "bc101.toml"), str(no_scenarios / "quick.toml"),
-                 str(no_scenarios / "bad_value.toml"), "--timeout", "3", "--out", str(out), "--workers", "2"])
+    code = main(["batch", str(no_scenarios / "bc101.toml"), str(no_scenarios / "quick.toml"),
+                 str(no_scenarios / "bad_value.toml"), "--timeout", "10", "--out", str(out), "--workers", "2"])
     text = " ".join(capsys.readouterr().out.replace("│", " ").split())
-    _check_batch_rows(code, out, no_scenarios, text, 3)
+    _check_batch_rows(code, out, no_scenarios, text, 10)
     assert task_processes() == []
 
 
@@ -205,11 +210,11 @@ def test_dask_task_that_ends_its_process_ends_only_that(dask_local):
 def test_batch_timeout_on_dask(dask_local, no_scenarios, tmp_path, capsys, monkeypatch):
     monkeypatch.setenv("COLUMNS", "250")
     out = tmp_path / "o"
-    code = main(["batch", str(SAMPLES / "bc101.toml"), str(no_scenarios / "quick.toml"),
-                 str(no_scenarios / "bad_value.toml"), "--timeout", "3", "--out", str(out),
+    code = main(["batch", str(no_scenarios / "bc101.toml"), str(no_scenarios / "quick.toml"),
+                 str(no_scenarios / "bad_value.toml"), "--timeout", "10", "--out", str(out),
                  "--scheduler", dask_local.cluster.scheduler_address])
     text = " ".join(capsys.readouterr().out.replace("│", " ").split())
-    _check_batch_rows(code, out, no_scenarios, text, 3)
+    _check_batch_rows(code, out, no_scenarios, text, 10)
     assert dask_task_processes(dask_local.client) == {}  # BC101's child was stopped
 
 
