@@ -12,11 +12,13 @@ and a prompt with its help text.
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 from typing import Any, Mapping
 
 from openpyxl import Workbook
 from openpyxl.comments import Comment
+from openpyxl.styles import Alignment
 from openpyxl.utils import get_column_letter, quote_sheetname
 from openpyxl.workbook.defined_name import DefinedName
 from openpyxl.worksheet.datavalidation import DataValidation
@@ -32,6 +34,27 @@ from .units import display_unit
 
 #: blocks whose presence is decided by whether anything is filled in: no defaults written
 PRESENCE_BY_CONTENT = {"belt.cover_rubber"}
+
+#: the number format of TRUE/FALSE inputs, LibreOffice's own boolean format as it writes it to
+#: xlsx: without it LibreOffice (7.4) shows the booleans of a sheet that has a print area as
+#: 1 and 0; Excel shows TRUE and FALSE either way
+BOOL_FORMAT = '"TRUE";"TRUE";"FALSE"'
+#: a value beside a label and a note of two lines: in the row's middle, as they are
+MIDDLE = Alignment(vertical="center")
+#: scalar blocks' columns (label, value, unit, notes): the same total width on every sheet, so
+#: that the input sheets print at one scale. A block of text fields only (the title block:
+#: project names, descriptions) takes a wider value column from the notes
+VALUE_WIDTH, TEXT_VALUE_WIDTH, NOTE_WIDTH, MIN_NOTE_WIDTH = 20, 40, 100, 50
+#: a table longer than this prints only part of its rows: its filled rows and SPARE_ROWS blank
+#: ones, or TEMPLATE_PRINT_ROWS in the empty template (a page holds about 23 rows of a table
+#: with its title and head), so that 50 empty profile rows are not three pages of orange boxes
+LONG_TABLE = 20
+SPARE_ROWS = 5
+TEMPLATE_PRINT_ROWS = 20
+#: the width (in characters of the default font, as column widths) an input sheet prints at
+#: least: the title band's line of project, conveyor, revision, date, engineer and checker
+#: in 9 pt runs to about 140 characters
+BAND_WIDTH = 110
 
 
 def write_template(path: Path) -> None:
@@ -192,26 +215,38 @@ def _input_sheet(wb: Workbook, ws, sheet: SheetLayout, sizes, conveyor_refs) -> 
             _table_block(wb, ws, placed, need)
         else:
             _scalar_block(wb, ws, placed, need)
+    extra = sum(w for col, w in widths.items() if col > COL_NOTE)
+    if extra and COL_NOTE in widths and any(not b.table for b in sheet.blocks):
+        # a table wider than the notes' column (the scenarios beside the dynamics settings)
+        # takes its columns from the notes, which wrap to more lines, so that the sheet
+        # prints at the scale of the others
+        widths[COL_NOTE] = max(widths[COL_NOTE] - extra, MIN_NOTE_WIDTH)
     for col, w in widths.items():
         ws.column_dimensions[get_column_letter(col)].width = w
     ws.freeze_panes = "A4"
     style.print_setup(ws, landscape=True)
+    for placed in place(sheet, sizes):
+        _fit_rows(ws, placed)
+    print_layout(ws, sheet, sizes)
 
 
 def _scalar_block(wb: Workbook, ws, placed: Placed, need) -> None:
     b = placed.block
     style.block_title(ws, placed.title_row, b.title, 4, ("Value", "Unit", "Notes" + (f": {b.note}" if b.note else "")))
     ws.cell(row=placed.title_row, column=COL_LABEL).alignment = style.WRAP
+    value_width = TEXT_VALUE_WIDTH if all(s.kind == TEXT for s in b.specs) else VALUE_WIDTH
     need(COL_LABEL, 36)
-    need(COL_VALUE, 20)
+    need(COL_VALUE, value_width)
     need(COL_UNIT, 10)
-    need(COL_NOTE, 100)
+    need(COL_NOTE, NOTE_WIDTH - (value_width - VALUE_WIDTH))
     for i, spec in enumerate(b.specs):
         r = placed.first_row + i
         ws.cell(row=r, column=COL_LABEL, value=spec.title).border = style.BOX
         need(COL_LABEL, min(48, len(spec.title) + 4))
         value = ws.cell(row=r, column=COL_VALUE)
         value.style = style.INPUT_STYLE
+        if spec.kind == BOOL:
+            value.number_format = BOOL_FORMAT
         if b.path not in PRESENCE_BY_CONTENT and not spec.required and spec.default not in (None, ""):
             value.value = spec.default
         if spec is SECONDARY_SWITCH:
@@ -223,6 +258,7 @@ def _scalar_block(wb: Workbook, ws, placed: Placed, need) -> None:
             unit.style = style.INPUT_STYLE
         else:
             unit.border = style.BOX
+        unit.alignment = style.CENTER_WRAP  # "1800 mm", not "1800mm": the number is right-aligned
         note = ws.cell(row=r, column=COL_NOTE, value=_notes(spec) or None)
         note.font = style.NOTE_FONT
         note.border = style.BOX
@@ -239,8 +275,10 @@ def _table_block(wb: Workbook, ws, placed: Placed, need) -> None:
     b = placed.block
     n = len(b.specs)
     style.block_title(ws, placed.title_row, b.title, max(n, 4))
-    note = ws.cell(row=placed.note_row, column=1, value=b.note or "One row per item; empty rows are ignored.")
+    note = ws.cell(row=placed.note_row, column=1, value=_table_note(b))
     note.font = style.NOTE_FONT
+    # across the table, wrapped: a note longer than the table would run past the print area
+    ws.merge_cells(start_row=placed.note_row, start_column=1, end_row=placed.note_row, end_column=max(n, 4))
     for j, spec in enumerate(b.specs, start=1):
         head = style.header_cell(ws, placed.header_row, j, spec.title)
         text = _notes(spec)
@@ -255,15 +293,140 @@ def _table_block(wb: Workbook, ws, placed: Placed, need) -> None:
             unit.border = style.BOX
         unit.alignment = style.CENTER_WRAP
         for r in range(placed.first_row, placed.last_row + 1):
-            ws.cell(row=r, column=j).style = style.INPUT_STYLE
+            cell = ws.cell(row=r, column=j)
+            cell.style = style.INPUT_STYLE
+            if spec.kind == BOOL:
+                cell.number_format = BOOL_FORMAT
         col = head.column_letter
         _add_name(wb, b.name(spec), ws.title, f"${col}${placed.first_row}:${col}${placed.last_row}")
         _add_name(wb, b.unit_name(spec), ws.title, f"${col}${placed.unit_row}")
         dv = _validation(spec)
         ws.add_data_validation(dv)
         dv.add(f"{col}{placed.first_row}:{col}{placed.last_row}")
-        need(j, 24 if spec.kind == TEXT else 14)
+        need(j, _table_width(spec))
     ws.row_dimensions[placed.header_row].height = 45
+
+
+def _table_width(spec: FieldSpec) -> float:
+    """A table column as narrow as its head allows (three lines at most, no word broken; the
+    head row is 45 pt) and a choice on one line: the widest table (18 drive columns) prints
+    one page wide at a readable scale. Text columns wrap (names, 18 wide)."""
+    width = 18.0 if spec.kind == TEXT else 10.0
+    words = [w for w in re.split(r"(?<=-)|\s+", spec.title) if w]
+    choices = spec.choices if spec.kind == CHOICE else ()
+
+    def fits(w: float) -> bool:
+        return (style.text_lines(spec.title, w, bold=True) <= 3
+                # a character to spare: a word broken in two is worse than a wider column
+                and all(style.text_lines(word + "-", w, bold=True) == 1 for word in words)
+                and all(style.text_lines(c, w, size=12) == 1 for c in choices))
+
+    while not fits(width):
+        width += 1
+    return width
+
+
+def _table_note(b: Block, printed: int | None = None) -> str:
+    """The note under a table's title; a table printed in part says how much is printed (rows
+    filled in below it would not be on the paper)."""
+    text = b.note or "One row per item; empty rows are ignored."
+    if printed is not None:
+        text += f" Printed: the first {printed} rows (Page Layout > Print Area for more)."
+    return text
+
+
+def _set_table_note(ws, placed: Placed, printed: int | None) -> None:
+    """The note under a table's title, its row as tall as the note wrapped across the table."""
+    r = placed.note_row
+    ws.cell(row=r, column=1).value = _table_note(placed.block, printed)
+    across = sum(style.column_px(ws, c) for c in range(1, max(len(placed.block.specs), 4) + 1)) / style.DIGIT_PX
+    ws.row_dimensions[r].height = None
+    style.wrap_row(ws, r, (1,), widths={1: across}, vertical="center")
+
+
+def _fit_rows(ws, placed: Placed) -> None:
+    """Rows tall enough for their wrapped text at the columns' widths: a scalar row's label,
+    value and note (9 pt notes of two lines would print over each other in a 15 pt row), a
+    table's head and its text cells. Heights only grow, so a second call after ``fill``
+    makes room for the values."""
+    b = placed.block
+    if b.table:
+        style.wrap_row(ws, placed.header_row, range(1, len(b.specs) + 1), vertical="center")
+        text = [j for j, spec in enumerate(b.specs, start=1) if spec.kind == TEXT]
+        rest = [j for j, spec in enumerate(b.specs, start=1) if spec.kind != TEXT]
+        for r in range(placed.first_row, placed.last_row + 1):
+            _wrap_values(ws, r, text, rest)
+        return
+    style.wrap_row(ws, placed.title_row, (COL_LABEL, COL_NOTE), vertical="center", also=(COL_VALUE, COL_UNIT))
+    for i, spec in enumerate(b.specs):
+        r = placed.first_row + i
+        # the 9 pt note and the 11 pt label each by their own line height
+        style.wrap_row(ws, r, (COL_NOTE,), vertical="center")
+        style.wrap_row(ws, r, (COL_LABEL,), vertical="center", also=(COL_UNIT,))
+        if spec.kind in (TEXT, CHOICE):
+            _wrap_values(ws, r, (COL_VALUE,), ())
+        else:
+            ws.cell(row=r, column=COL_VALUE).alignment = MIDDLE
+
+
+def _wrap_values(ws, row: int, cols, also) -> None:
+    """Text input cells wrap; their row grows for a value that takes more than one line (a
+    one-line value of the Input style's 12 pt fits the 15 pt row, as a number does), the
+    cells of ``also`` in its middle."""
+    cells = [ws.cell(row=row, column=c) for c in cols]
+    for c in cells:
+        c.alignment = style.WRAP
+    long = [c.column for c in cells if c.value is not None and style.text_lines(
+        c.value, style.column_px(ws, c.column) / style.DIGIT_PX, size=c.font.sz or 11) > 1]
+    if long:
+        style.wrap_row(ws, row, long, vertical="center", also=also)
+
+
+def print_layout(ws, sheet: SheetLayout, sizes: dict[str, int] | None = None,
+                 used: Mapping[str, int] | None = None) -> list[str]:
+    """The print area of an input sheet and its page breaks; returns the print ranges.
+
+    Every block prints whole but a long table (more than ``LONG_TABLE`` rows): it prints its
+    ``used`` rows (table path -> filled rows) and ``SPARE_ROWS`` blank ones, in the empty
+    template (``used`` None) its first ``TEMPLATE_PRINT_ROWS``. What follows a shortened
+    table is a print range of its own (Excel and LibreOffice start each on a new page, under
+    the title rows). A sheet of one range breaks its pages before a block that would be
+    split (:func:`.style.paginate`)."""
+    placed = place(sheet, sizes)
+    last_col = max(max(len(p.block.specs), 4) if p.block.table else COL_NOTE for p in placed)
+    spans: list[list[int]] = []  # [first row, last row] of every print range
+    keep: list[tuple[int, int]] = []
+    start: int | None = 1
+    for p in placed:
+        end = p.last_row
+        if p.block.table:
+            n = p.last_row - p.first_row + 1
+            if n > LONG_TABLE:
+                rows = TEMPLATE_PRINT_ROWS if used is None else used.get(p.block.path, 0) + SPARE_ROWS
+                end = p.first_row + min(n, rows) - 1
+            _set_table_note(ws, p, end - p.first_row + 1 if end < p.last_row else None)
+            keep.append((p.title_row, min(end, p.first_row + 2)))  # title, head and first rows
+        keep.append((p.title_row, end))
+        if start is None:
+            start = p.title_row
+        if end < p.last_row:
+            spans.append([start, end])
+            start = None
+        elif p is placed[-1]:
+            spans.append([start, end])
+    # a narrow sheet prints empty columns too, so that the title band (row 2, a line of the
+    # title block's values) is not cut at the table's right edge
+    print_col = last_col
+    while sum(style.column_px(ws, c) for c in range(1, print_col + 1)) < BAND_WIDTH * style.DIGIT_PX:
+        print_col += 1
+    col = get_column_letter(print_col)
+    ranges = [f"A{a}:{col}{b}" for a, b in spans]
+    ws.print_area = ranges
+    if len(spans) == 1:
+        style.paginate(ws, spans[0][1], print_col, keep)
+    else:
+        ws.row_breaks.brk = []
+    return ranges
 
 
 # -- filling ---------------------------------------------------------------------------------
@@ -343,6 +506,9 @@ def fill(wb: Workbook, mapping: Mapping[str, Any], sizes: dict[str, int] | None 
                         ws.cell(row=placed.first_row + i, column=COL_VALUE, value=_cell_value(spec, data[spec.key]))
                     elif not spec.required and spec.default is None:
                         ws.cell(row=placed.first_row + i, column=COL_VALUE).value = None
+            _fit_rows(ws, placed)
+        used = {p.block.path: len(block_data(mapping, p.block) or []) for p in place(sheet, sizes) if p.block.table}
+        print_layout(ws, sheet, sizes, used)
 
 
 # -- comparing workbooks (the committed template against the code) ------------------------------
