@@ -513,7 +513,8 @@ def fill(wb: Workbook, mapping: Mapping[str, Any], sizes: dict[str, int] | None 
 
 # -- comparing workbooks (the committed template against the code) ------------------------------
 def signature(wb) -> dict[str, Any]:
-    """What makes a template a template: cell values, defined names, validations, styles of inputs."""
+    """What makes a template a template: cell values, defined names, validations, styles of
+    inputs, and how it prints (print areas, page breaks, column widths, row heights)."""
     sheets = {}
     for ws in wb.worksheets:
         cells = {c.coordinate: c.value for row in ws.iter_rows() for c in row if c.value is not None}
@@ -521,6 +522,9 @@ def signature(wb) -> dict[str, Any]:
         dvs = sorted((str(dv.sqref), dv.type or "", dv.operator or "", dv.formula1 or "", dv.formula2 or "",
                       dv.prompt or "") for dv in ws.data_validations.dataValidation)
         sheets[ws.title] = {"cells": cells, "inputs": inputs, "validations": dvs,
-                            "print": (ws.page_setup.orientation, ws.page_setup.paperSize, ws.page_setup.fitToWidth)}
+                            "print": (ws.page_setup.orientation, ws.page_setup.paperSize, ws.page_setup.fitToWidth,
+                                      ws.print_area, sorted(b.id for b in ws.row_breaks.brk)),
+                            "widths": {k: d.width for k, d in ws.column_dimensions.items() if d.width},
+                            "heights": {r: d.height for r, d in ws.row_dimensions.items() if d.height}}
     names = {n: d.attr_text for n, d in wb.defined_names.items()}
     return {"sheets": [ws.title for ws in wb.worksheets], "by_sheet": sheets, "names": names}
