@@ -39,7 +39,7 @@ PRESENCE_BY_CONTENT = {"belt.cover_rubber"}
 #: xlsx: without it LibreOffice (7.4) shows the booleans of a sheet that has a print area as
 #: 1 and 0; Excel shows TRUE and FALSE either way
 BOOL_FORMAT = '"TRUE";"TRUE";"FALSE"'
-#: a value beside a label and a note of two lines: in the row's middle, as they are
+#: a number beside a label, a note or a name: in the row's middle, as they are
 MIDDLE = Alignment(vertical="center")
 #: scalar blocks' columns (label, value, unit, notes): the same total width on every sheet, so
 #: that the input sheets print at one scale. A block of text fields only (the title block:
@@ -376,6 +376,8 @@ def _wrap_values(ws, row: int, cols, also) -> None:
     cells = [ws.cell(row=row, column=c) for c in cols]
     for c in cells:
         c.alignment = style.WRAP
+    for col in also:  # numbers level with the text beside them
+        ws.cell(row=row, column=col).alignment = MIDDLE
     long = [c.column for c in cells if c.value is not None and style.text_lines(
         c.value, style.column_px(ws, c.column) / style.DIGIT_PX, size=c.font.sz or 11) > 1]
     if long:
