@@ -89,6 +89,7 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass, field
+from functools import lru_cache
 from typing import Callable, Mapping, Sequence
 
 import numpy as np
@@ -504,7 +505,10 @@ class SimulationResult:
 # analysis helpers
 # ---------------------------------------------------------------------------------------------
 
+@lru_cache(maxsize=2048)
 def _table_kmax(tab: TensionTable) -> float:
+    """Steepest slope dT/deps of a table [N] (tables are immutable and hashed by identity, so
+    the value is kept: a scenario asks for it of every table several times)."""
     slopes = [tab.slope_end]
     for k in range(len(tab.de)):
         seg = tab.T[tab.offset[k]:tab.offset[k] + tab.count[k]]
