@@ -564,18 +564,38 @@ class CaseSolver:
         take-up keeps the belt length through the stop (a fixed take-up, or a winch that
         holds during braking), so the stop has the running state's mean tension."""
         force = self._initial_force()
-        run = st = sp = None
+        run = st = None
         for _ in range(100):
             run = self.state(force, "run", None if run is None else run.tension_N)
             st = self.state(force, "start", None if st is None else st.tension_N)
-            if stopping:
-                sp = (self.state_for_mean_tension(self.mean_tension_N(run), "stop") if held
-                      else self.state(force, "stop", None if sp is None else sp.tension_N))
-            short = self.shortfall_N(run, st, sp)
+            short = self.shortfall_N(run, st)
             if abs(short) < 1.0:
                 break
             # T_in + T_out = F at the take-up: raising both by `short` needs 2 x short
             force = max(force + 2.0 * short, 1.0)
+        if not stopping:
+            return force, run, st
+        # then up from the running and starting size until the stop meets sag too: the force
+        # only rises, so the stop is never solved at a force below what running needs (where
+        # a hard brake can leave a tension-dependent drag without a solution)
+        sp = None
+        for _ in range(100):
+            try:
+                sp = (self.state_for_mean_tension(self.mean_tension_N(run), "stop") if held
+                      else self.state(force, "stop", None if sp is None else sp.tension_N))
+            except RuntimeError:  # no converged stop at this force: try a larger one
+                sp = None
+                short = 0.25 * force
+            else:
+                short = self.shortfall_N(run, st, sp)
+                if short < 1.0:
+                    break
+            force += 2.0 * short
+            run = self.state(force, "run", run.tension_N)
+            st = self.state(force, "start", st.tension_N)
+        else:
+            raise RuntimeError("take-up sizing for the stop did not converge in 100 steps "
+                               "(set [takeup] force_kN, or size_for_stopping = false)")
         return force, run, st
 
     def _initial_force(self) -> float:

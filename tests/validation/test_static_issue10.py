@@ -292,3 +292,23 @@ def test_each_sag_check_holds_every_node_to_the_load_it_carries():
             assert ch.value * 1e3 == pytest.approx(T[i], rel=1e-9)
             assert ch.passed == (T[i] >= need[i] - 1.0)
             assert ch.location.startswith(loop.nodes[i].name or "chainage")
+
+
+def test_sizing_for_the_stop_survives_a_stop_without_a_solution_at_low_forces():
+    """BC101 by the analytical method on idlers at half the pitch: the stop with the full
+    brake torque has no converged tension-dependent drag at the forces running alone needs
+    (the benchmark crashed there). Sizing climbs from the running and starting size, so every
+    state of the sized design is solved, the stop meets sag, and the force is at least what
+    running and starting need."""
+    d = design_from_dict(sample_dict("bc101"))
+    c, r = d.carry_idlers, d.return_idlers
+    d = dataclasses.replace(d, carry_idlers=dataclasses.replace(c, spacing_m=c.spacing_m / 2),
+                            return_idlers=dataclasses.replace(r, spacing_m=r.spacing_m / 2))
+    res = run_static(d, ("analytical",))
+    no_stop = run_static(dataclasses.replace(d, takeup=dataclasses.replace(d.takeup, size_for_stopping=False)),
+                         ("analytical",))
+    assert res.case("analytical", "full").takeup_force_N >= no_stop.case("analytical", "full").takeup_force_N
+    for lc in res.load_cases:
+        stop = next(ch for ch in res.case("analytical", lc).checks
+                    if ch.name == "sag, carry strand, stopping (least tension)")
+        assert stop.passed, (lc, stop)
