@@ -1309,6 +1309,13 @@ def _kernel(n_start, n_stop, final, ip, fp,
 # ---------------------------------------------------------------------------------------------
 
 def _pack_tables(tables):
+    """:func:`_pack_tables_of` for a list of tables, kept for the last few lists of the same
+    tables (the scenarios of one design share their tables; packing 35 takes ~10 ms)."""
+    return _pack_tables_of(tuple(tables))
+
+
+@lru_cache(maxsize=8)
+def _pack_tables_of(tables):
     """Flatten tables into segments: (sp (G,4) [lo, hi, 1/de, de], so node offsets, tfirst and
     tlast segment per table, Tf, dTf, Uf node arrays).  Every table starts with a slack segment
     (T = 0) and ends with a linear extrapolation segment (one unit of strain long)."""
@@ -1342,9 +1349,12 @@ def _pack_tables(tables):
         Te_, Ue_, s_ = tab.T[-1], tab.U[-1], tab.slope_end                    # extrapolation
         add(tab.bp[-1], tab.bp[-1] + 1.0, 1.0, [Te_, Te_ + s_], [Ue_, Ue_ + Te_ + 0.5 * s_])
         tlast.append(len(sp) - 1)
-    return (np.array(sp, dtype=float), np.array(so, dtype=np.uint64),
-            np.array(tfirst, dtype=np.int64), np.array(tlast, dtype=np.int64),
-            np.concatenate(Tf), np.concatenate(dTf), np.concatenate(Uf))
+    out = (np.array(sp, dtype=float), np.array(so, dtype=np.uint64),
+           np.array(tfirst, dtype=np.int64), np.array(tlast, dtype=np.int64),
+           np.concatenate(Tf), np.concatenate(dTf), np.concatenate(Uf))
+    for a in out:  # shared between runs (cached): read-only
+        a.flags.writeable = False
+    return out
 
 
 def _initial_segments(packed, table_index, strain):

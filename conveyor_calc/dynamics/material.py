@@ -46,6 +46,11 @@ import numpy as np
 from ..model import G
 
 
+#: a material step in which no node moves more than this fraction of the shortest cell is
+#: skipped (the belt is at rest: the mass moved would be round-off)
+MOVE_TOLERANCE = 1e-9
+
+
 class MaterialTracker:
     """Material on the carry strand of a :class:`~.mesh.Mesh` (kg per node)."""
 
@@ -86,7 +91,8 @@ class MaterialTracker:
         if self.idx.size == 0:
             return False
         v = np.asarray(v_nodes)[self.idx]
-        if not feeding and not np.any(v):
+        if not feeding and float(np.max(np.abs(v))) * dt <= MOVE_TOLERANCE * float(self.L.min()):
+            # a belt at rest (held by the brakes, its nodes at round-off speeds) moves nothing
             return False
         rho = self.m / self.L
         if self.idx.size > 1:

@@ -541,9 +541,11 @@ class DriveController:
             # the belt's inertia and sag law follow the material (module doc of .material)
             st.mass_update = (self._free_idx, self._mass_base + tr.m[self._free_sel])
             st.table_update = self._levels.update(tr)
-        st.f_ext[self._free_idx] = self._df[self._free_sel]
-        if self._drv_idx.size:
-            st.f_ext[self._drv_idx] += self._df[self._drv_sel]
+            # (the free nodes' external force is nobody else's: it holds until the next step)
+            st.f_ext[self._free_idx] = self._df[self._free_sel]
+            self._df_drv = self._df[self._drv_sel]
+        if self._drv_idx.size:  # a drive node's force is set anew at every call
+            st.f_ext[self._drv_idx] += self._df_drv
 
     def update_drag(self, st: ControlState) -> None:
         """Coulomb drag at every node from its speed (main resistance) and the element
