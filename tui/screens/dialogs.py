@@ -115,7 +115,7 @@ class MessageScreen(Dialog):
 
 #: The help screen's keys: two columns of (section, rows of (keys, what they do)). One row a
 #: key and no rule between rows, so an 80x24 terminal shows every key on the first page (a
-#: Markdown table showed six a page). ``tests/tui/test_qa.py`` checks that every binding of
+#: Markdown table showed six a page). ``tests/tui_app/test_qa.py`` checks that every binding of
 #: the app, the main screen, the tables and the dynamics screen is listed and in sight.
 HELP_KEYS = (
     (

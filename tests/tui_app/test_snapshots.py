@@ -1,7 +1,7 @@
 """Screen snapshots of the main screens at 80x24 and 120x40 (pytest-textual-snapshot).
 
-Update after an intended change of the screens: ``pytest tests/tui/test_snapshots.py --snapshot-update``
-and look at the SVGs in ``tests/tui/__snapshots__`` before committing them.
+Update after an intended change of the screens: ``pytest tests/tui_app/test_snapshots.py --snapshot-update``
+and look at the SVGs in ``tests/tui_app/__snapshots__`` before committing them.
 """
 
 from __future__ import annotations

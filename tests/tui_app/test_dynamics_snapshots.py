@@ -5,7 +5,7 @@ The screen is opened with a made-up scenario result (a damped tension wave trave
 nothing else: they do not change when the dynamic model's numbers do (the pilot tests in
 test_dynamics_screen.py run the real model), and nothing on them depends on the clock. After
 a deliberate change to the screen, update with
-``pytest tests/tui/test_dynamics_snapshots.py --snapshot-update`` and look at the new SVGs.
+``pytest tests/tui_app/test_dynamics_snapshots.py --snapshot-update`` and look at the new SVGs.
 """
 
 from __future__ import annotations
@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 
 from conveyor_calc.static.results import Check
-from tests.tui.test_dynamics_screen import DynApp, short_design
+from .test_dynamics_screen import DynApp, short_design
 
 
 def made_up_result(name: str = "braking"):

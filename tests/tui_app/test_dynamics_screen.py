@@ -17,7 +17,7 @@ from textual.widgets import DataTable, SelectionList
 
 from conveyor_calc import load_design
 from conveyor_calc.static.run import run_static
-from tests.conftest import SAMPLES
+from .conftest import SAMPLES
 from tui.messages import DynamicRunsFinished
 from tui.screens.dynamics import DynamicsScreen, default_stations
 from tui.widgets.dyn_checks import DynVerdictBar

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import openpyxl
 import pytest
 from textual.widgets import Input, OptionList
@@ -11,9 +13,21 @@ from tui.screens.dialogs import ConfirmScreen, EditCellScreen, HelpScreen, PathS
 from tui.screens.main import MainScreen
 from tui.widgets.editor import DesignTable, FieldRow
 
-from .conftest import main_ready, open_design, show_group, start_screen, sync, text_of, type_into, wait_until
+from .conftest import ROOT, main_ready, open_design, show_group, start_screen, sync, text_of, type_into, wait_until
 
 SIZE = (100, 32)
+
+
+def test_the_tui_under_test_is_this_checkouts():
+    """The tests import the ``tui`` next to them, not a package of the same name (this folder
+    was once one) nor the checkout an editable install points at (in a git worktree)."""
+    import conveyor_calc
+    import tui
+    import tui.app
+    assert __package__ != "tui"
+    for module in (tui, tui.app, conveyor_calc):
+        assert Path(module.__file__).resolve().is_relative_to(ROOT), module.__file__
+    assert Path(tui.__file__).resolve().parent == ROOT / "tui"
 
 
 def _spec(key):
