@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import asyncio
 import dataclasses
-import functools
 
 import numpy as np
 import pytest
@@ -17,13 +16,18 @@ from textual.widgets import DataTable, SelectionList
 
 from conveyor_calc import load_design
 from conveyor_calc.static.run import run_static
-from .conftest import SAMPLES
 from tui.messages import DynamicRunsFinished
 from tui.screens.dynamics import DynamicsScreen, default_stations
 from tui.widgets.dyn_checks import DynVerdictBar
 from tui.widgets.dyn_map import SHADES, DynTensionMap, block_max, levels
 from tui.widgets.dyn_plot import DynPlot, min_max_decimate
 from tui.widgets.dyn_progress import clock, remaining_s
+
+from .conftest import SAMPLES, sync, wait_until
+
+#: a dynamic run is waited for as long as this file's own helper used to (600 x 0.05 s); the
+#: shared helper's 20 s default is sized for a static run
+RUN_TIMEOUT_S = 30.0
 
 
 def short_design():
@@ -48,14 +52,6 @@ def braking_result(case):
     return simulate_scenario(d, s, d.scenarios[0])
 
 
-def run_async(fn):
-    """Run an async pilot test without a pytest asyncio plugin."""
-    @functools.wraps(fn)
-    def wrapper(*args, **kwargs):
-        return asyncio.run(fn(*args, **kwargs))
-    return wrapper
-
-
 class DynApp(App):
     """The smallest app around the screen: it records what the screen reports."""
 
@@ -71,16 +67,8 @@ class DynApp(App):
         self.finished.append(message)
 
 
-async def wait_until(pilot, cond, steps=600):
-    for _ in range(steps):
-        if cond():
-            return True
-        await pilot.pause(0.05)
-    return cond()
-
-
 # -- whole workflows --------------------------------------------------------------------------
-@run_async
+@sync
 async def test_run_a_scenario_to_the_end_and_see_its_results(case):
     d, s = case
     app = DynApp(d, s)
@@ -89,7 +77,7 @@ async def test_run_a_scenario_to_the_end_and_see_its_results(case):
         assert isinstance(screen, DynamicsScreen)
         assert screen.focused.id == "dyn-scenarios"
         await pilot.press("r")  # nothing selected: runs the highlighted (first) scenario
-        assert await wait_until(pilot, lambda: app.finished)
+        await wait_until(pilot, lambda: app.finished, timeout_s=RUN_TIMEOUT_S)
         await pilot.pause()
         msg = app.finished[0]
         assert list(msg.results) == ["braking"] and msg.cancelled == ()
@@ -119,7 +107,7 @@ async def test_run_a_scenario_to_the_end_and_see_its_results(case):
         await pilot.pause()
 
 
-@run_async
+@sync
 async def test_start_another_and_cancel_it(case):
     d, s = case
     app = DynApp(d, s)
@@ -128,9 +116,9 @@ async def test_start_another_and_cancel_it(case):
         await pilot.press("down", "down", "space")  # select the 3600 s scenario only
         assert screen.query_one("#dyn-scenarios", SelectionList).selected == ["long start"]
         await pilot.press("r")
-        assert await wait_until(pilot, lambda: screen._progress_state[2] > 0.0)
+        await wait_until(pilot, lambda: screen._progress_state[2] > 0.0, timeout_s=RUN_TIMEOUT_S)
         await pilot.press("c")
-        assert await wait_until(pilot, lambda: app.finished)
+        await wait_until(pilot, lambda: app.finished, timeout_s=RUN_TIMEOUT_S)
         await pilot.pause()
         msg = app.finished[0]
         assert msg.cancelled == ("long start",)
@@ -141,25 +129,25 @@ async def test_start_another_and_cancel_it(case):
         assert str(screen.query_one("#dyn-scenarios", SelectionList).get_option_at_index(2).prompt).startswith("⊘")
         # a new run after the cancel works (deselect the long one: the highlighted one runs)
         await pilot.press("space", "up", "up", "r")
-        assert await wait_until(pilot, lambda: len(app.finished) == 2)
+        await wait_until(pilot, lambda: len(app.finished) == 2, timeout_s=RUN_TIMEOUT_S)
         assert list(app.finished[1].results) == ["braking"] and app.finished[1].cancelled == ()
 
 
-@run_async
+@sync
 async def test_leaving_the_screen_cancels_and_still_reports(case):
     d, s = case
     app = DynApp(d, s)
     async with app.run_test(size=(100, 32)) as pilot:
         screen = app.screen
         await pilot.press("down", "down", "space", "r")
-        assert await wait_until(pilot, lambda: screen._progress_state[2] > 0.0)
+        await wait_until(pilot, lambda: screen._progress_state[2] > 0.0, timeout_s=RUN_TIMEOUT_S)
         await pilot.press("escape")
-        assert await wait_until(pilot, lambda: app.finished)
+        await wait_until(pilot, lambda: app.finished, timeout_s=RUN_TIMEOUT_S)
         assert not isinstance(app.screen, DynamicsScreen)
         assert app.finished[0].cancelled == ("long start",) and app.finished[0].results == {}
 
 
-@run_async
+@sync
 async def test_a_failing_core_is_reported_not_crashed(case, monkeypatch):
     import conveyor_calc.dynamics.scenarios as scenarios
 
@@ -172,14 +160,14 @@ async def test_a_failing_core_is_reported_not_crashed(case, monkeypatch):
     async with app.run_test(size=(100, 32)) as pilot:
         screen = app.screen
         await pilot.press("r")
-        assert await wait_until(pilot, lambda: app.finished)
+        await wait_until(pilot, lambda: app.finished, timeout_s=RUN_TIMEOUT_S)
         await pilot.pause()
         assert app.finished[0].results == {} and app.finished[0].cancelled == ("braking",)
         assert "element 12 went unstable" in str(screen.query_one("#dyn-progress-what").render())
         assert not screen.run_active
 
 
-@run_async
+@sync
 async def test_the_scenarios_start_from_the_static_solution_the_cli_uses(case, braking_result):
     """The editor's quick static result (the governing method and ISO 5048) and a result with
     only another method both give the scenario the CLI gets from ``run_static(design)``."""
@@ -190,14 +178,14 @@ async def test_the_scenarios_start_from_the_static_solution_the_cli_uses(case, b
         app = DynApp(d, static)
         async with app.run_test(size=(100, 32)) as pilot:
             await pilot.press("r")
-            assert await wait_until(pilot, lambda: app.finished)
+            await wait_until(pilot, lambda: app.finished, timeout_s=RUN_TIMEOUT_S)
             res = app.finished[0].results["braking"]
             assert res.method == braking_result.method  # the fixture ran from run_static(d), as the CLI
             assert res.max_tension_N == braking_result.max_tension_N
             assert [c.passed for c in res.checks] == [c.passed for c in braking_result.checks]
 
 
-@run_async
+@sync
 async def test_switch_stations(case, braking_result):
     d, s = case
     app = DynApp(d, s, {"braking": braking_result})
@@ -224,7 +212,7 @@ async def test_switch_stations(case, braking_result):
         assert np.isclose(plot._datasets[i].y.max(), braking_result.station_tension_N[label].max() / 1e3)
 
 
-@run_async
+@sync
 async def test_earlier_results_are_shown_at_once_and_escape_leaves(case, braking_result):
     d, s = case
     app = DynApp(d, s, {"braking": braking_result})
@@ -246,7 +234,7 @@ async def test_earlier_results_are_shown_at_once_and_escape_leaves(case, braking
         assert app.finished == []  # nothing ran
 
 
-@run_async
+@sync
 async def test_monochrome_renders_with_markers_and_shades(case, braking_result, monkeypatch):
     """NO_COLOR: the screen renders (textual-hires-canvas's unstyled segments once crashed
     Textual's monochrome filter), plot lines become markers and the map shade characters."""
@@ -322,7 +310,7 @@ def test_clock_and_remaining_time():
     assert remaining_s(1.0, 0.01) is None
 
 
-@run_async
+@sync
 async def test_a_take_up_that_did_not_move_is_said_in_words(case, braking_result):
     """bc101's winch holds during braking: the note said "travel range 0.000 m", which reads
     as a small travel rounded away; the axis under it read -0.0000."""
