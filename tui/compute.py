@@ -9,9 +9,9 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any, Callable
+from typing import Any
 
-from conveyor_calc.static.results import CaseResult, StaticResult
+from conveyor_calc.static.results import KeyResult, StaticResult, fmt_number, key_results
 from conveyor_calc.static.run import DEFAULT_METHODS, run_static
 
 
@@ -36,49 +36,25 @@ def all_methods_label(result: StaticResult | None, all_methods: bool) -> str:
             + (f"; press m to add {', '.join(rest)}" if rest else ""))
 
 
-@dataclass(frozen=True)
-class KeyResult:
-    """A headline number of a load case: how to read it and how to say a change in it."""
-
-    label: str
-    unit: str
-    get: Callable[[CaseResult], float]
-    digits: int
-    relative: bool  # a change is said in percent (forces, powers) or as old -> new (ratios)
-
-
-KEY_RESULTS: tuple[KeyResult, ...] = (
-    KeyResult("Effective tension", "kN", lambda c: c.effective_tension_N / 1e3, 1, True),
-    KeyResult("Power at pulleys", "kW", lambda c: c.power_at_pulley_W / 1e3, 0, True),
-    KeyResult("Motor power", "kW", lambda c: c.motor_power_W / 1e3, 0, True),
-    KeyResult("T1 tight side", "kN", lambda c: c.T1_N / 1e3, 1, True),
-    KeyResult("T2 slack side", "kN", lambda c: c.T2_N / 1e3, 1, True),
-    KeyResult("Max tension", "kN", lambda c: c.max_tension_N / 1e3, 1, True),
-    KeyResult("Min tension", "kN", lambda c: c.min_tension_N / 1e3, 1, True),
-    KeyResult("Take-up force", "kN", lambda c: c.takeup_force_N / 1e3, 1, True),
-    KeyResult("Slip margin", "", lambda c: c.slip_margin, 2, False),
-    KeyResult("Slip margin, start", "", lambda c: c.slip_margin_start, 2, False),
-    KeyResult("Belt safety factor", "", lambda c: c.belt_safety_factor, 2, False),
-)
-
-
-def fmt(x: float | None, digits: int = 1) -> str:
-    if x is None or (isinstance(x, float) and not math.isfinite(x)):
-        return "-"
-    return f"{x:,.{digits}f}"
+#: the key results the summary shows per load case and "what changed" compares: rows of the
+#: core's one table (label, display unit and scale, digits, whether a change is said in percent)
+SUMMARY_RESULTS: tuple[KeyResult, ...] = key_results(
+    "effective_tension", "power_at_pulley", "motor_power", "T1", "T2", "max_tension", "min_tension",
+    "takeup_force", "slip_margin", "slip_margin_start", "belt_safety_factor")
 
 
 @dataclass(frozen=True)
 class Change:
-    """One key result that moved between two runs."""
+    """One key result that moved between two runs (``old`` and ``new`` in its display unit)."""
 
-    label: str
+    result: KeyResult
     load_case: str
     old: float
     new: float
-    unit: str
-    digits: int
-    relative: bool
+
+    @property
+    def label(self) -> str:
+        return self.result.short
 
     @property
     def percent(self) -> float | None:
@@ -88,9 +64,10 @@ class Change:
 
     def text(self) -> str:
         """``Effective tension [full] +3.2 % (1,234.5 -> 1,274.0 kN)`` or ``Slip margin [full] 1.22 -> 1.08``."""
-        unit = f" {self.unit}" if self.unit else ""
-        span = f"{fmt(self.old, self.digits)} -> {fmt(self.new, self.digits)}{unit}"
-        if self.relative and self.percent is not None:
+        k = self.result
+        unit = f" {k.unit}" if k.unit else ""
+        span = f"{fmt_number(self.old, k.digits)} -> {fmt_number(self.new, k.digits)}{unit}"
+        if k.relative and self.percent is not None:
             pct = self.percent
             shown = f"{pct:+.1f}" if abs(pct) >= 0.1 or pct == 0 else f"{pct:+.2g}"
             return f"{self.label} [{self.load_case}] {shown} % ({span})"
@@ -115,10 +92,10 @@ def what_changed(prev: StaticResult | None, new: StaticResult | None) -> list[Ch
             a, b = prev.governing(lc), new.governing(lc)
         except KeyError:
             continue
-        for k in KEY_RESULTS:
-            old, now = float(k.get(a)), float(k.get(b))
+        for k in SUMMARY_RESULTS:
+            old, now = k.value(a), k.value(b)
             if not _same(old, now, k.digits):
-                out.append(Change(k.label, lc, old, now, k.unit, k.digits, k.relative))
+                out.append(Change(k, lc, old, now))
     return out
 
 

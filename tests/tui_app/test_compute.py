@@ -4,20 +4,27 @@ from __future__ import annotations
 
 from conveyor_calc import load_design
 from conveyor_calc.model.build import design_from_dict, design_to_dict
-from conveyor_calc.static.results import Check
-from tui.compute import Change, check_flips, quick_methods, run, what_changed
+from conveyor_calc.static.results import KEY, KEY_RESULTS, Check
+from tui.compute import SUMMARY_RESULTS, Change, check_flips, quick_methods, run, what_changed
 
 from .conftest import SAMPLES
 
 
 def test_change_text_percent_and_ratio_by_hand():
     # 1000.0 -> 1032.0 kN is +3.2 % (32 / 1000)
-    assert Change("Effective tension", "full", 1000.0, 1032.0, "kN", 1, True).text() == \
+    assert Change(KEY["effective_tension"], "full", 1000.0, 1032.0).text() == \
         "Effective tension [full] +3.2 % (1,000.0 -> 1,032.0 kN)"
     # ratios are said old -> new
-    assert Change("Slip margin", "full", 1.22, 1.08, "", 2, False).text() == "Slip margin [full] 1.22 -> 1.08"
+    assert Change(KEY["slip_margin"], "full", 1.22, 1.08).text() == "Slip margin [full] 1.22 -> 1.08"
     # a change below 0.1 % still shows its size: 0.5 in 1000 is 0.05 %
-    assert "+0.05 %" in Change("T1", "full", 1000.0, 1000.5, "kN", 1, True).text()
+    assert "+0.05 %" in Change(KEY["T1"], "full", 1000.0, 1000.5).text()
+
+
+def test_the_summary_rows_are_the_cores_key_results():
+    """The TUI describes no result of its own: its rows are the core's, so a label, unit or
+    number of digits changed there changes here too."""
+    assert all(any(k is row for row in KEY_RESULTS) for k in SUMMARY_RESULTS)
+    assert len({k.key for k in SUMMARY_RESULTS}) == len(SUMMARY_RESULTS)
 
 
 def test_more_capacity_raises_the_effective_tension_and_says_by_how_much():

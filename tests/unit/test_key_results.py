@@ -1,7 +1,7 @@
 """The key static results are one table in the core (``static.results.KEY_RESULTS``); the CLI,
 the TUI's methods table and the workbook read it, so a quantity has one label, unit and
-number of digits wherever it is shown. (The TUI's table is in the TUI snapshots: under
-pytest, ``tui`` here would be the ``tests/tui`` package.)"""
+number of digits wherever it is shown. (The TUI's rows: tests/tui_app/test_compute.py and
+the TUI snapshots.)"""
 
 import dataclasses
 import math

@@ -13,7 +13,7 @@ from textual.widgets import DataTable, Static
 from conveyor_calc.static.results import key_results
 from conveyor_calc.verdict import Verdict, describe
 
-from ..compute import KEY_RESULTS, Change, fmt
+from ..compute import SUMMARY_RESULTS, Change
 
 LOAD_CASE_SHORT = {"full": "full", "empty": "empty", "inclines_loaded": "inclines", "declines_loaded": "declines"}
 
@@ -60,19 +60,18 @@ def summary_renderable(result: Any, changes: list[Change], flips: list[str], met
         f"fill {cap.fill_cross_section_m2:.4f} m2, filling ratio {cap.filling_ratio:.2f}",
         (f", C = {result.secondary_coefficient:.3f}" if result.secondary_coefficient else ""),
         f", installed {result.installed_power_W / 1e3:,.0f} kW at {result.speed_m_s:g} m/s")
-    changed = {(c.label, c.load_case): c for c in changes}
+    changed = {(c.result.key, c.load_case) for c in changes}
     t = Table(box=None, pad_edge=False, expand=False, header_style="bold")
     t.add_column("quantity")
     t.add_column("unit")
     for lc in result.load_cases:
         t.add_column(LOAD_CASE_SHORT.get(lc, lc), justify="right")
-    for k in KEY_RESULTS:
+    for k in SUMMARY_RESULTS:
         cells = []
         for lc in result.load_cases:
-            value = fmt(k.get(result.governing(lc)), k.digits)
-            c = changed.get((k.label, lc))
-            cells.append(Text(value + (" *" if c else ""), style="bold" if c else ""))
-        t.add_row(k.label, k.unit, *cells)
+            c = (k.key, lc) in changed
+            cells.append(Text(k.text(result.governing(lc)) + (" *" if c else ""), style="bold" if c else ""))
+        t.add_row(k.short, k.unit, *cells)
     parts: list[Any] = [head, t]
     if changes or flips:
         lines = Text("What changed since the previous run (* above):\n", style="bold")
