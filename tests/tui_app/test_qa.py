@@ -99,7 +99,7 @@ async def test_dynamic_checks_table_shows_the_names_at_80_columns():
     from conveyor_calc.static.results import Check
     from tui.widgets.dyn_checks import DynChecksTable
 
-    checks = (Check("convex curve, carry: belt lift", 229.5e3, 5467e3, "kN", True,
+    checks = (Check("convex curve, carry: belt lift", 229.5, 5467.0, "kN", True,
                     "<= 5467 (R q g cos delta, 55 kg/m)", "full", "", "braking", "chainage 650 m"),
               Check("transient sag, carry (least tension)", 24.68, 68.3, "kN", False, ">= 68.3", "full", "",
                     "braking"))
@@ -114,9 +114,11 @@ async def test_dynamic_checks_table_shows_the_names_at_80_columns():
         table.show(SimpleNamespace(checks=checks))
         await pilot.pause()
         widths = [c.get_render_width(table) for c in table.columns.values()]
-        assert sum(widths[:3]) < 40  # status, value, rule leave room for the name
+        assert sum(widths) <= 56 - 2 and widths[-1] >= 25  # no sideways scrolling, room for the name
         row = [str(x) for x in table.get_row_at(1)]
-        assert row[2] == "<= 5467 kN" and "belt lift at chainage 650 m (R q g cos delta" in row[3]
+        assert row[1].splitlines() == ["229.5 kN", "<= 5467 kN"]  # the value over the rule, unit after the number
+        assert row[2].splitlines() == ["convex curve, carry: belt lift",
+                                       "at chainage 650 m · (R q g cos delta, 55 kg/m)"]
 
 
 @sync
@@ -500,3 +502,149 @@ async def test_f3_goes_back_to_the_field_last_edited(bc101_toml):
         assert app.focused is screen.query_one("#results-scroll")
         await pilot.press("f3")
         assert app.focused is w
+
+
+# -- 80 columns: the verdict, the checks, the methods' title; Up/Down inside the form ------------
+#: a failing dynamic check as the scenarios report it, and two more failing checks
+DYNAMIC_FAILS = (
+    ("transient sag, carry (least tension)", 28.48, 71.0, "kN", ">= 71.0", "chainage 1120 m (carry)"),
+    ("convex curve, carry: belt lift", 5600.0, 5467.0, "kN", "<= 5467 (R q g cos delta, 55 kg/m)", "chainage 650 m"),
+    ("drive slip during the event", 0.9, 1.0, "", ">= 1", ""),
+)
+
+
+def _dynamic_result():
+    from types import SimpleNamespace
+
+    from conveyor_calc.static.results import Check
+    checks = tuple(Check(n, v, lim, u, False, rule, "full", "", "braking", at)
+                   for n, v, lim, u, rule, at in DYNAMIC_FAILS)
+    return {"braking": SimpleNamespace(checks=checks, method="iso5048")}
+
+
+def _shown_in(app, widget, column: int | None = None) -> str:
+    """The words the screen shows inside ``widget``'s region, in reading order; for a
+    DataTable's ``column`` (the last), only from where that column starts."""
+    r = widget.region
+    x = r.x
+    if column is not None:
+        x += sum(c.get_render_width(widget) for c in list(widget.columns.values())[:column])
+    lines = screen_text(app).splitlines()[r.y:r.bottom]
+    return " ".join(" ".join(line[x:r.right] for line in lines).split())
+
+
+def test_a_short_verdict_keeps_the_first_checks_name_value_and_rule_at_any_width():
+    from conveyor_calc.static.results import Check
+    from tui.widgets.checks import failing_summary, lines_needed
+
+    fails = [Check(n, v, lim, u, False, rule, "full", "", "braking", at) for n, v, lim, u, rule, at in DYNAMIC_FAILS]
+    head = "✗ FAILS: 3 of 113 checks fail: "
+    tails = (" · dynamic: 1 scenario (before the last edit: run again, ctrl+r)", " · dynamic: out of date (ctrl+r)")
+    for width in (30, 40, 52, 78, 118, 200):
+        text = failing_summary(head, fails, width, 3, tails, more_hint=" (F5 Checks)")
+        assert lines_needed(text, width) <= 3 or width < 40, (width, text)
+        assert "28.48 kN (rule >= 71.0 kN)" in text  # the value and the rule with its unit, never cut
+        assert ("out of date" in text or "before the last edit" in text)  # the note is never dropped
+    wide = failing_summary(head, fails, 200, 3, tails, more_hint=" (F5 Checks)")
+    assert wide == (head + "transient sag, carry (least tension) [braking] at chainage 1120 m (carry): 28.48 kN "
+                    "(rule >= 71.0 kN); convex curve, carry: belt lift [braking]: 5,600 kN (rule <= 5467 kN); "
+                    "+1 more (F5 Checks)" + tails[0])
+    # 78 columns (80 less the padding): the first check with where it is, the rest counted
+    assert failing_summary(head, fails, 78, 3, tails, more_hint=" (F5 Checks)") == (
+        head + "transient sag, carry (least tension) [braking] at chainage 1120 m (carry): 28.48 kN "
+        "(rule >= 71.0 kN); +2 more (F5 Checks)" + tails[0])
+    # 52 columns: the note said shorter, the check's place and case gone, its whole name still there
+    assert failing_summary(head, fails, 52, 3, tails, more_hint=" (F5 Checks)") == (
+        head + "transient sag, carry (least tension): 28.48 kN (rule >= 71.0 kN); +2 more (F5 Checks)" + tails[1])
+    # 40 columns, narrower than any bar: at last the name is shortened, the value and the rule stay whole
+    assert failing_summary(head, fails, 40, 3, tails, more_hint=" (F5 Checks)").startswith(head + "transie…: 28.48 kN")
+
+
+@sync
+async def test_at_80x24_the_verdict_bar_shows_a_failing_dynamic_checks_value_and_rule(bc101_toml):
+    """With a dynamic check failing, the bar's third line was cut off at 80 columns before
+    the check's value (and the input-problems note and the out-of-date note made it worse)."""
+    from tui.widgets.results import VerdictBar
+
+    async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
+        screen.dynamic_finished(_dynamic_result(), ())
+        await show_group(pilot, screen, "Belt")
+        await type_into(pilot, screen, "f-belt--speed_m_s", "6.x")  # an input problem, dynamics out of date
+        await wait_until(pilot, lambda: bool(screen.validation and screen.validation.problems)
+                         and not screen.computing)
+        await pilot.pause(0.3)
+        bar = screen.query_one(VerdictBar)
+        shown = _shown_in(app, bar)
+        assert bar.region.height == 3
+        assert shown == " ".join(str(bar.render()).split())  # all of the bar's text is on the screen
+        assert shown.startswith("1 input problem: results of the last valid design · ✗ FAILS: 3 of ")
+        assert "transient sag, carry (least tension)" in shown and "28.48 kN (rule >= 71.0 kN)" in shown
+        assert "before the last edit" in shown and "+2 more (F5 Checks)" in shown
+        assert "chainage 1120 m" in bar.tooltip and "belt lift" in bar.tooltip  # every failing check in full
+
+
+@sync
+async def test_at_80x24_the_checks_tab_shows_every_check_name_whole(bc101_toml):
+    """The names came after value and rule and ran off the right edge ("sag, carry strand,
+    starting (least tensio"); case, method and where were out of sight."""
+    from tui.widgets.results import ChecksTable
+
+    async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
+        screen.dynamic_finished(_dynamic_result(), ())
+        await pilot.press("f5")
+        await pilot.pause(0.3)
+        table = screen.query_one(ChecksTable)
+        widths = [c.get_render_width(table) for c in table.columns.values()]
+        assert sum(widths) <= table.size.width - 2  # nothing to scroll sideways to
+        shown = _shown_in(app, table)
+        v = screen.query_one("#verdict")
+        assert v.has_class("-fail")
+        first = DYNAMIC_FAILS[0]
+        assert f"FAIL 28.48 kN {first[0]} >= 71.0 kN braking · iso5048 · at {first[5]}" in shown
+        names = [str(table.get_row_at(i)[2]).splitlines()[0] for i in range(table.row_count)]
+        visible = [n for n in names[:5]]
+        assert all(n in shown for n in visible)
+        assert "sag, carry strand, starting (least tension)" in names
+
+
+@sync
+async def test_at_80x24_the_dynamics_checks_tab_shows_the_names_whole():
+    """The tab is 54 columns wide at 80: about 17 characters of each name showed."""
+    from conveyor_calc.static.run import run_static
+
+    from .test_dynamics_screen import DynApp, short_design
+    from .test_dynamics_snapshots import made_up_result
+
+    d = short_design()
+    app = DynApp(d, run_static(d, ("iso5048",)), {"braking": made_up_result()})
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.press("7")
+        await pilot.pause(0.3)
+        table = app.screen.query_one("#dyn-checks")
+        widths = [c.get_render_width(table) for c in table.columns.values()]
+        assert sum(widths) <= table.size.width - 2
+        shown = _shown_in(app, table, column=2)
+        for c in made_up_result().checks:
+            assert c.name in shown, c.name
+        bar = _shown_in(app, app.screen.query_one("#dyn-verdict"))
+        assert bar.startswith("✗ braking FAILS 2 of 4 checks: transient sag, carry (least tension): 20 kN "
+                              "(rule >= 31.0 kN)")
+
+
+def test_the_methods_title_is_one_line_however_few_methods():
+    """With one method the table was narrower than its title: "... (l:" and "next load case)"
+    on two lines, at 120 columns too."""
+    import io
+
+    from rich.console import Console
+
+    from conveyor_calc import load_design
+    from tui.compute import run
+    from tui.widgets.results import methods_renderable
+
+    from .conftest import SAMPLES
+    result = run(load_design(SAMPLES / "bc101.toml"))
+    assert len(result.methods) == 1
+    out = io.StringIO()
+    Console(width=118, file=out, color_system=None).print(methods_renderable(result))
+    assert out.getvalue().splitlines()[0] == "Methods side by side, load case full (l: next load case)"

@@ -6,35 +6,23 @@ it reads the same in monochrome (``NO_COLOR``).
 
 from __future__ import annotations
 
-import math
-
 from rich.text import Text
 from textual.widgets import DataTable, Static
 
+from .checks import (
+    failing_summary, fmt_value, name_cell, rest_width, split_rule, value_rule_cell, value_rule_width,
+)
+
+__all__ = ["DynChecksTable", "DynVerdictBar", "failing_first", "fmt_value", "split_rule", "verdict_text"]
 
 
 def failing_first(checks) -> list:
     return [c for c in checks if not c.passed] + [c for c in checks if c.passed]
 
 
-def fmt_value(x: float) -> str:
-    if x is None or (isinstance(x, float) and math.isnan(x)):
-        return "-"
-    if isinstance(x, float) and math.isinf(x):
-        return "no slip" if x > 0 else "-inf"
-    return f"{x:,.4g}" if abs(x) < 1e4 else f"{x:,.0f}"
-
-
-def short(c) -> str:
-    """A failing check in few words: name, value and unit, the rule (``describe`` in full is
-    in the checks table's row)."""
-    at = f" at {c.location}" if c.location else ""
-    unit = f" {c.unit}" if c.unit else ""
-    return f"{c.name}{at} {fmt_value(c.value)}{unit} (rule {c.rule})"
-
-
-def verdict_text(name: str, result, cancelled: bool = False) -> tuple[str, str]:
-    """(text, css class) of the verdict bar for one scenario (result None: not run)."""
+def verdict_text(name: str, result, cancelled: bool = False, width: int = 52, lines: int = 3) -> tuple[str, str]:
+    """(text, css class) of the verdict bar for one scenario (result None: not run), fitted to
+    ``lines`` lines of ``width`` columns (the failing checks in full are on the Checks tab)."""
     if result is None:
         if cancelled:
             return f"{name}: cancelled before the end; no results (press r to run it again)", "-none"
@@ -43,48 +31,68 @@ def verdict_text(name: str, result, cancelled: bool = False) -> tuple[str, str]:
     bad = [c for c in checks if not c.passed]
     if bad:
         head = f"✗ {name} FAILS {len(bad)} of {len(checks)} checks: "
-        return head + "; ".join(short(c) for c in bad), "-fail"
+        return failing_summary(head, bad, width, lines, more_hint=" (7 Checks)", cases=False), "-fail"
     return f"✓ {name}: passes all {len(checks)} checks", "-pass"
 
 
 class DynVerdictBar(Static):
-    """One or two lines above the plots: the shown scenario's verdict."""
+    """Up to three lines above the plots: the shown scenario's verdict, fitted to the width."""
+
+    LINES = 3
+
+    def __init__(self, *args, **kw) -> None:
+        super().__init__(*args, **kw)
+        self._shown: tuple | None = None
+        self._width = 0
 
     def show(self, name: str, result, cancelled: bool = False) -> None:
-        text, cls = verdict_text(name, result, cancelled)
+        self._shown = (name, result, cancelled)
+        # before the first layout: the screen less the 26-column side panel and the padding
+        width = self._width = self.content_region.width or max(self.app.size.width - 28, 20)
+        text, cls = verdict_text(name, result, cancelled, width, self.LINES)
         self.set_classes(cls)
-        self.update(text)
+        self.update(Text(text))  # not markup: a "[...]" in a check's text is text
 
-
-def split_rule(rule: str, unit: str) -> tuple[str, str]:
-    """(the limit with its unit, the note) of a check's rule: ``'<= 5467 (R q g cos delta,
-    ...)'`` in kN gives ``('<= 5467 kN', '(R q g cos delta, ...)')``. The unit goes after the
-    number, not after the note, and the note goes with the name, so at 80 columns the rule
-    column stays short and the check's name stays in sight."""
-    head, sep, note = rule.partition(" (")
-    head = head.strip()
-    if unit and not head.endswith(unit):
-        head = f"{head} {unit}"
-    return head, (sep.strip() + note) if sep else ""
+    def on_resize(self) -> None:
+        if self._shown is not None and self.content_region.width != self._width:
+            self.show(*self._shown)
 
 
 class DynChecksTable(DataTable):
-    """Every check of the scenario, failing ones first."""
+    """Every check of the scenario, failing ones first: the verdict, the value over the rule,
+    and the check's name over where it is and the rule's note, wrapped in the rest of the
+    width (at 80 columns the tab is 54 wide: a name column after the others showed 17
+    characters of each name)."""
 
     def on_mount(self) -> None:
         self.cursor_type = "row"
         self.zebra_stripes = True
-        # the check's name last: at 80 columns the value and the rule stay in sight
-        self.add_columns("", "value", "rule", "check")
+        self._result = None
+        self._width = 0
 
     def show(self, result) -> None:
-        self.clear()
-        if result is None:
-            return
-        for c in failing_first(result.checks):
+        self._result = result
+        self._build()
+
+    def on_resize(self) -> None:
+        if self.size.width != self._width:
+            self._build()
+
+    def _build(self) -> None:
+        result = self._result
+        self._width = self.size.width
+        checks = list(result.checks) if result is not None else []
+        width = self.size.width or max(self.app.size.width - 26, 30)
+        vr_w = value_rule_width(checks) if checks else 5
+        name_w = rest_width(width, (6, vr_w))
+        self.clear(columns=True)
+        self.add_column("", width=6)
+        self.add_column("value", width=vr_w)
+        self.add_column("check  (where, note)", width=name_w)
+        for c in failing_first(checks):
             ok = bool(c.passed)
             status = Text("✓ pass", style="bold green") if ok else Text("✗ FAIL", style="bold white on red")
-            rule, note = split_rule(c.rule, c.unit)
-            name = c.name + (f" at {c.location}" if c.location else "") + (f" {note}" if note else "")
-            value = fmt_value(c.value) + (f" {c.unit}" if c.unit else "")
-            self.add_row(status, Text(value, justify="right"), rule, Text(name, style="" if ok else "bold"))
+            _, note = split_rule(c.rule, c.unit)
+            detail = " · ".join(p for p in (f"at {c.location}" if c.location else "", note) if p)
+            self.add_row(status, value_rule_cell(c), name_cell(c.name, detail, "" if ok else "bold"),
+                         height=None)

@@ -14,16 +14,32 @@ from conveyor_calc.static.results import key_results
 from conveyor_calc.verdict import Verdict, describe
 
 from ..compute import SUMMARY_RESULTS, Change
+from .checks import (
+    failing_summary, name_cell, rest_width, split_rule, value_rule_cell, value_rule_width,
+)
 
 LOAD_CASE_SHORT = {"full": "full", "empty": "empty", "inclines_loaded": "inclines", "declines_loaded": "declines"}
 
 
 class VerdictBar(Static):
-    """The verdict of the whole design, static and dynamic, where nobody can miss it."""
+    """The verdict of the whole design, static and dynamic, where nobody can miss it.
+
+    Three lines at most (at 80x24 the bar must leave the screen to the form): the text is
+    fitted to the bar's width, the failing check's name, value and rule first; every failing
+    check in full is the bar's tooltip and on the Checks tab (a click on the bar opens it)."""
+
+    LINES = 3
+
+    def __init__(self, *args: Any, **kw: Any) -> None:
+        super().__init__(*args, **kw)
+        self._shown: tuple | None = None
+        self._width = 0
 
     def show(self, v: Verdict | None, problems: int = 0, stale_dynamic: bool = False,
              dynamic_count: int = 0, computing: bool = False) -> None:
+        self._shown = (v, problems, stale_dynamic, dynamic_count, computing)
         self.remove_class("-pass", "-fail", "-invalid")
+        self.tooltip = None
         if v is None:
             if problems:
                 self.add_class("-invalid")
@@ -33,21 +49,37 @@ class VerdictBar(Static):
                 self.update("… computing" if computing else "no results yet")
             return
         self.add_class("-pass" if v.passed else "-fail")
-        if v.passed:
-            head = "✓ " + v.headline()
-        else:  # the bar stays short at 80 columns: the count, the worst two, the rest on the Checks tab
-            n = len(v.failing)
-            names = "; ".join(describe(c) for c in v.failing[:2])
-            more = f"; +{n - 2} more (F5 Checks)" if n > 2 else ""
-            head = f"✗ FAILS: {n} of {v.count} checks fail: {names}{more}"
-        dyn = (f" · dynamic: {dynamic_count} scenario{'s' if dynamic_count != 1 else ''}"
-               + (" (before the last edit: run again, ctrl+r)" if stale_dynamic else "")) if dynamic_count \
-            else " · dynamic: not run (ctrl+r)"
-        # the input problems first: at 80 columns the bar's third line is its last, and "these
-        # results are not of what you typed" must not be the part that is cut off
-        extra = f"{problems} input problem{'s' if problems != 1 else ''}: results of the last valid design · " \
+        width = self._width = self.content_region.width or max(self.app.size.width - 2, 20)
+        scenarios = f"{dynamic_count} scenario{'s' if dynamic_count != 1 else ''}"
+        if not dynamic_count:
+            tails = (" · dynamic: not run (ctrl+r)", "")
+        elif stale_dynamic:  # said shorter before it goes: results of another design are not to be missed
+            tails = (f" · dynamic: {scenarios} (before the last edit: run again, ctrl+r)",
+                     f" · dynamic: {scenarios}, before the last edit (ctrl+r)", " · dynamic: out of date (ctrl+r)")
+        else:
+            tails = (f" · dynamic: {scenarios}", "")
+        # the input problems first: "these results are not of what you typed" must never be cut off
+        prefix = f"{problems} input problem{'s' if problems != 1 else ''}: results of the last valid design · " \
             if problems else ""
-        self.update(Text(extra + head + dyn, style="bold"))
+        if v.passed:
+            text = failing_summary("✓ " + v.headline(), (), width, self.LINES, tails, prefix=prefix)
+        else:
+            head = f"✗ FAILS: {len(v.failing)} of {v.count} checks fail: "
+            text = failing_summary(head, v.failing, width, self.LINES, tails, more_hint=" (F5 Checks)",
+                                   prefix=prefix)
+            self.tooltip = "\n".join([f"{len(v.failing)} of {v.count} checks fail (F5 Checks):"]
+                                     + [f"✗ {describe(c)}" for c in v.failing[:12]]
+                                     + ([f"... and {len(v.failing) - 12} more"] if len(v.failing) > 12 else []))
+        self.update(Text(text, style="bold"))
+
+    def on_resize(self) -> None:
+        if self._shown is not None and self.content_region.width != self._width:
+            self.show(*self._shown)
+
+    def on_click(self) -> None:
+        tab = getattr(self.screen, "action_tab", None)
+        if tab is not None and self.has_class("-fail"):
+            tab("checks")
 
 
 def summary_renderable(result: Any, changes: list[Change], flips: list[str], methods_note: str,
@@ -93,18 +125,19 @@ METHOD_ROWS = key_results("effective_tension", "main_resistance", "secondary_res
                           "takeup_force", "slip_margin", "belt_safety_factor")
 
 
-def methods_renderable(result: Any, load_case: str = "full") -> Table:
+def methods_renderable(result: Any, load_case: str = "full") -> Group:
     """The methods side by side for one load case."""
     lc = load_case if load_case in result.load_cases else result.load_cases[0]
-    t = Table(title=f"Methods side by side, load case {lc} (l: next load case)", title_justify="left", box=None,
-              header_style="bold")
+    t = Table(box=None, header_style="bold")
     t.add_column("quantity")
     t.add_column("unit")
     for m in result.methods:
         t.add_column(m + (" (gov.)" if m == result.governing_method else ""), justify="right")
     for k in METHOD_ROWS:  # a part of a total (the resistances) indented under it
         t.add_row(("  " if k.part_of else "") + k.short, k.unit, *[k.text(result.case(m, lc)) for m in result.methods])
-    return t
+    # the title on a line of its own: as the table's title it wrapped to the table's width (one
+    # method: "... (l:" on one line, "next load case)" on the next, at any terminal width)
+    return Group(Text(f"Methods side by side, load case {lc} (l: next load case)", style="italic"), t)
 
 
 def warnings_renderable(result: Any, dynamic_cancelled: tuple[str, ...] = ()) -> Text:
@@ -120,42 +153,73 @@ def warnings_renderable(result: Any, dynamic_cancelled: tuple[str, ...] = ()) ->
     return out
 
 
+def check_detail(c: Any, counts: bool = True) -> str:
+    """Where a check belongs, after its name: case or scenario, method, location, the rule's
+    note; ``not counted`` first for another method's check."""
+    _, note = split_rule(c.rule, c.unit)
+    parts = ["not counted" if not counts else "", c.scenario or c.load_case, c.method,
+             f"at {c.location}" if c.location else "", note]
+    return " · ".join(p for p in parts if p)
+
+
 class ChecksTable(DataTable):
     """Every check: the ones that decide the verdict first (failing on top), then the other
-    methods' checks for comparison."""
+    methods' checks for comparison.
+
+    Three columns at any width, so nothing is cut at 80: the verdict, the value over the rule,
+    and the check's name over where it belongs (case, method, location), wrapped in the rest
+    of the line. The columns are sized to the table's width, again when it changes."""
+
+    NAME_HEADER = "check  (case · method · where)"
 
     def on_mount(self) -> None:
         self.cursor_type = "row"
         self.zebra_stripes = True
-        # the numbers first and narrow, so the check's name stays in sight at 80 columns
-        for col, width in (("", 4), ("value", 11), ("rule", 15), ("check", None), ("case / scenario", None),
-                           ("method", None), ("where", None)):
-            self.add_column(col, width=width)
+        self._source: tuple | None = None
+        self._width = 0
 
     def show(self, v: Verdict | None, all_checks: list, problems: list) -> None:
         """``v`` None: no valid design yet (a new design, a fresh template): the input
         problems alone, so "F5 Checks lists them all" holds before the first result."""
-        self.clear()
-        for p in problems:
-            self.add_row(Text("INPUT", style="bold reverse red"), p.found, p.expected, str(p.path), "", "", "")
-        if v is None:
-            return
-        counted = set(map(id, v.checks))
-        for c in v.checks:
-            self._row(c, True)
-        for c in all_checks:
-            if id(c) not in counted and c.method != v.governing_method:
-                self._row(c, False)
+        self._source = (v, list(all_checks), list(problems))
+        self._build()
 
-    def _row(self, c: Any, counts: bool) -> None:
-        if c.passed:
-            mark = Text("pass", style="green" if counts else "dim green")
-        else:
-            mark = Text("FAIL", style="bold reverse red" if counts else "red")
-        value = f"{c.value:.4g} {c.unit}".strip()
-        self.add_row(mark, value, f"{c.rule} {c.unit}".strip(),
-                     c.name if counts else Text(c.name + " (not counted)", style="dim"),
-                     c.scenario or c.load_case, c.method or "-", c.location or "")
+    def on_resize(self) -> None:
+        if self._source is not None and self.size.width != self._width:
+            self._build()
+
+    def _build(self) -> None:
+        v, all_checks, problems = self._source
+        rows: list[tuple[Any, bool]] = []
+        if v is not None:
+            counted = set(map(id, v.checks))
+            rows = [(c, True) for c in v.checks]
+            rows += [(c, False) for c in all_checks if id(c) not in counted and c.method != v.governing_method]
+        # a hidden tab has no size yet: the screen's width until it is shown (then on_resize)
+        self._width = self.size.width
+        width = self.size.width or self.app.size.width
+        mark_w = 5 if problems else 4
+        vr_w = value_rule_width([c for c, _ in rows]) if rows else 5
+        name_w = rest_width(width, (mark_w, vr_w))
+        row = self.cursor_row
+        self.clear(columns=True)
+        self.add_column("", width=mark_w)
+        self.add_column("value", width=vr_w)
+        self.add_column(self.NAME_HEADER, width=name_w)
+        for p in problems:
+            self.add_row(Text("INPUT", style="bold reverse red"), "",
+                         name_cell(f"{p.path}: found {p.found}", f"expected {p.expected}", "bold"),
+                         height=None)
+        for c, counts in rows:
+            if c.passed:
+                mark = Text("pass", style="green" if counts else "dim green")
+            else:
+                mark = Text("FAIL", style="bold reverse red" if counts else "red")
+            style = ("bold" if not c.passed else "") if counts else "dim"
+            self.add_row(mark, value_rule_cell(c), name_cell(c.name, check_detail(c, counts), style),
+                         height=None)
+        if self.row_count:
+            self.move_cursor(row=min(row, self.row_count - 1), animate=False)
 
 
 class TensionsTable(DataTable):
