@@ -648,3 +648,64 @@ def test_the_methods_title_is_one_line_however_few_methods():
     out = io.StringIO()
     Console(width=118, file=out, color_system=None).print(methods_renderable(result))
     assert out.getvalue().splitlines()[0] == "Methods side by side, load case full (l: next load case)"
+
+
+@sync
+async def test_up_and_down_stay_in_the_form_and_the_help_line_follows_the_focus(bc101_toml):
+    """Down from a group's last field went to the tab bar, and the line under the form kept
+    that field's help."""
+    from tui.widgets.editor import Editor, FieldInput
+
+    async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
+        help_line = screen.query_one("#field-help", Static)
+        assert str(help_line.render()) == Editor.GROUPS_HELP  # the group list has the focus
+        await show_group(pilot, screen, "Material", enter=True)
+        fields = [w for w in screen.focus_chain if screen.query_one("#form") in w.ancestors]
+        assert app.focused is fields[0]
+        await pilot.press("up")  # the first field: stays (the group list's Up changed the group)
+        assert app.focused is fields[0]
+        for _ in range(len(fields) + 3):
+            await pilot.press("down")
+        last = fields[-1]
+        assert app.focused is last and isinstance(last, FieldInput)
+        assert str(help_line.render()).startswith(f"{last.block.path}.{last.spec.key} — ")
+        await pilot.press("up")
+        prev = fields[-2]
+        assert app.focused is prev
+        assert str(help_line.render()).startswith(f"{prev.block.path}.{prev.spec.key} — ")
+        # Tab still leaves the form; the help line does not go on about the field left behind
+        await pilot.press("tab")
+        await pilot.press("tab")
+        assert screen.query_one("#editor") not in app.focused.ancestors
+        assert str(help_line.render()) == ""
+
+
+@sync
+async def test_up_on_a_tables_first_row_goes_to_the_field_above(bc101_toml):
+    """A table took Up and Down for its rows and never let the focus on: from a table the
+    arrows went nowhere, where from a text field they go to the next field."""
+    from tui.widgets.editor import DesignTable
+
+    async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
+        await show_group(pilot, screen, "Belt", enter=True)
+        table = screen.query_one("#t-belt--cover_rubber--prony", DesignTable)  # the group's last, empty
+        fields = [w for w in screen.focus_chain if screen.query_one("#form") in w.ancestors]
+        assert fields[-1] is table and table.row_count == 0
+        table.focus()
+        await pilot.pause()
+        assert "prony" in str(screen.query_one("#field-help", Static).render())
+        await pilot.press("down")  # the form's last: the focus stays
+        assert app.focused is table
+        await pilot.press("up")
+        assert app.focused is fields[-2]
+        await pilot.press("down")
+        assert app.focused is table
+        # a table with rows: the arrows go through its rows first
+        await show_group(pilot, screen, "Profile")
+        profile = screen.query_one("#t-profile", DesignTable)
+        assert profile.row_count > 2
+        profile.focus()
+        await pilot.press("down", "down")
+        assert app.focused is profile and profile.cursor_row == 2
+        await pilot.press("up", "up")
+        assert app.focused is profile and profile.cursor_row == 0

@@ -58,19 +58,41 @@ class FieldHelp(Message):
         self.text = text
 
 
+def move_in_form(widget: Widget, delta: int) -> None:
+    """Focus the field ``delta`` places from ``widget`` in the form's focus order, and stay put
+    at either end: Down from a group's last field went to the tab bar at the top of the screen
+    (and Up from the first to the group list, where the next Up changed the group shown).
+    Tab and shift+Tab still leave the form; ctrl+g goes to the group list."""
+    form = next((a for a in widget.ancestors if isinstance(a, Form)), None)
+    if form is None:
+        (widget.screen.focus_next if delta > 0 else widget.screen.focus_previous)()
+        return
+    chain = [w for w in widget.screen.focus_chain if form in w.ancestors]
+    if widget not in chain:
+        return
+    i = chain.index(widget) + delta
+    if 0 <= i < len(chain):
+        chain[i].focus()
+
+
 class FieldInput(Input):
     """One scalar field's input; knows its block and key. Up and Down move between fields."""
 
-    BINDINGS = [Binding("down", "app.focus_next", "Next field", show=False),
-                Binding("up", "app.focus_previous", "Previous field", show=False)]
+    BINDINGS = [Binding("down", "next_field", "Next field", show=False),
+                Binding("up", "previous_field", "Previous field", show=False)]
 
     def __init__(self, block: Block, spec: FieldSpec, value: str, **kw: Any) -> None:
         super().__init__(value=value, compact=True, placeholder=_placeholder(spec), **kw)
         self.block, self.spec = block, spec
 
     def on_focus(self) -> None:
-        self.post_message(FieldHelp(field_help(self.block, self.spec)))
         self.post_message(FieldFocused())
+
+    def action_next_field(self) -> None:
+        move_in_form(self, 1)
+
+    def action_previous_field(self) -> None:
+        move_in_form(self, -1)
 
 
 class FieldSelect(Select):
@@ -78,8 +100,8 @@ class FieldSelect(Select):
     Space opens the list."""
 
     BINDINGS = [Binding("enter,space", "show_overlay", "Choose", show=False),
-                Binding("down", "app.focus_next", "Next field", show=False),
-                Binding("up", "app.focus_previous", "Previous field", show=False)]
+                Binding("down", "next_field", "Next field", show=False),
+                Binding("up", "previous_field", "Previous field", show=False)]
 
     def __init__(self, block: Block, spec: FieldSpec, value: Any, **kw: Any) -> None:
         options = [(c, c) for c in spec.choices] if spec.kind == CHOICE else [("true", "true"), ("false", "false")]
@@ -90,8 +112,11 @@ class FieldSelect(Select):
                          allow_blank=True, prompt=_placeholder(spec) or "(not set)", **kw)
         self.block, self.spec = block, spec
 
-    def on_focus(self) -> None:
-        self.post_message(FieldHelp(field_help(self.block, self.spec)))
+    def action_next_field(self) -> None:
+        move_in_form(self, 1)
+
+    def action_previous_field(self) -> None:
+        move_in_form(self, -1)
 
 
 #: TextArea's keys a text field gives up to the screen: F6/F7 (tabs, not select line/all),
@@ -117,14 +142,13 @@ class FieldText(TextArea, inherit_bindings=False):
         self.block, self.spec = block, spec
 
     def on_focus(self) -> None:
-        self.post_message(FieldHelp(field_help(self.block, self.spec)))
         self.post_message(FieldFocused())
 
     def _on_key(self, event: events.Key) -> None:
         if event.key == "enter":  # no line break in a one-line value: on to the next field
             event.stop()
             event.prevent_default()
-            self.screen.focus_next()
+            move_in_form(self, 1)
 
     def _on_paste(self, event: events.Paste) -> None:
         one_line = re.sub(r"\s*[\r\n]+\s*", " ", event.text)
@@ -135,13 +159,13 @@ class FieldText(TextArea, inherit_bindings=False):
 
     def action_up_or_previous(self) -> None:
         if self.navigator.is_first_wrapped_line(self.cursor_location):
-            self.screen.focus_previous()
+            move_in_form(self, -1)
         else:
             self.action_cursor_up()
 
     def action_down_or_next(self) -> None:
         if self.navigator.is_last_wrapped_line(self.cursor_location):
-            self.screen.focus_next()
+            move_in_form(self, 1)
         else:
             self.action_cursor_down()
 
@@ -284,6 +308,19 @@ class DesignTable(DataTable):
         tip = "  [Enter edit · a add · x delete · c duplicate · [ ] move]"
         self.post_message(FieldHelp(field_help(self.block, self.specs[col], row) + tip))
 
+    def action_cursor_up(self) -> None:
+        """Up on the first row goes to the field above, as from a text field's first line."""
+        if self.cursor_row <= 0:
+            move_in_form(self, -1)
+        else:
+            super().action_cursor_up()
+
+    def action_cursor_down(self) -> None:
+        if self.cursor_row >= self.row_count - 1:
+            move_in_form(self, 1)
+        else:
+            super().action_cursor_down()
+
     def action_edit_cell(self) -> None:
         if not self.doc.rows(self.block.path):
             self.action_add_row()
@@ -371,7 +408,27 @@ class Editor(Widget):
 
     async def on_mount(self) -> None:
         self.query_one("#groups", OptionList).highlighted = 0
+        # the help line follows the focus wherever it goes (Tab to the tab bar kept the last
+        # field's help under the form, as if that field still had the focus)
+        self.watch(self.screen, "focused", self._focus_moved, init=False)
         await self.show_group(0)
+
+    #: the line under the form while the group list has the focus
+    GROUPS_HELP = "Up / Down: a group · Enter or Tab: its fields · ctrl+g: back to this list"
+
+    def _focus_moved(self, focused: Widget | None) -> None:
+        """The help of the focused field (or of the field whose list is open), the group list's
+        keys, or nothing when the focus is outside the editor. A table says its own (per cell)."""
+        if focused is None or self not in focused.ancestors:
+            self._set_help("")
+            return
+        for w in focused.ancestors_with_self:
+            if isinstance(w, (FieldInput, FieldSelect, FieldText)):
+                self._set_help(field_help(w.block, w.spec))
+                return
+            if isinstance(w, DesignTable):
+                return
+        self._set_help(self.GROUPS_HELP if focused.id == "groups" else "")
 
     @on(OptionList.OptionHighlighted, "#groups")
     async def _group_highlighted(self, event: OptionList.OptionHighlighted) -> None:
@@ -441,7 +498,10 @@ class Editor(Widget):
     @on(FieldHelp)
     def _help(self, event: FieldHelp) -> None:
         event.stop()
-        self.query_one("#field-help", Static).update(Text(event.text))
+        self._set_help(event.text)
+
+    def _set_help(self, text: str) -> None:
+        self.query_one("#field-help", Static).update(Text(text))
         # a longer help takes rows from the form: keep the field it is about in sight
         focused = self.app.focused
         if focused is not None and self in focused.ancestors:
