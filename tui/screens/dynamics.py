@@ -313,7 +313,8 @@ class DynamicsScreen(Screen):
             parts.append(Text.assemble((f"━{marker} ", f"bold {colour}"), f"{n}: least slip margin {fmt_value(float(m[k]))}"
                                        f" at {t[k]:.1f} s", (" FAILS" if m[k] < 1.0 else "", "bold red")))
         if parts and (0 < self.size.height < COMPACT_HEIGHT or self.query_one("#tab-drive").has_class("-compact")):
-            parts[0].append("  (f: force/slip)", style="dim")
+            # first, not after the note: at 80 columns "(f:" ended one line and "force/slip)" began the next
+            parts[0] = Text("(f: force/slip) ", style="dim") + parts[0]
         note = Text("\n").join(parts) if parts else Text("no drives")
         self.query_one("#dyn-note-drive", Static).update(note)
 

@@ -140,17 +140,23 @@ def methods_renderable(result: Any, load_case: str = "full") -> Group:
     return Group(Text(f"Methods side by side, load case {lc} (l: next load case)", style="italic"), t)
 
 
-def warnings_renderable(result: Any, dynamic_cancelled: tuple[str, ...] = ()) -> Text:
-    out = Text()
+def _bulleted(mark: str, items: list[str], style: str = "") -> Table:
+    """``mark`` before each item, a wrapped item's lines under its first (a line that went
+    on under the mark read as a new item at 80 columns)."""
+    t = Table.grid(padding=(0, 1), pad_edge=False)
+    t.add_column(width=3, justify="right")
+    t.add_column(ratio=1)
+    for item in items:
+        t.add_row(Text(mark, style=style), Text(item, style=style))
+    return t
+
+
+def warnings_renderable(result: Any, dynamic_cancelled: tuple[str, ...] = ()) -> Text | Group:
     if not result.warnings and not dynamic_cancelled:
-        out.append("Warnings: none", style="dim")
-        return out
-    out.append("Warnings:\n", style="bold")
-    for w in result.warnings:
-        out.append(f"  ! {w}\n")
-    for name in dynamic_cancelled:
-        out.append(f"  ! dynamic scenario {name!r} was cancelled: its checks are not in the verdict\n")
-    return out
+        return Text("Warnings: none", style="dim")
+    items = list(result.warnings) + [f"dynamic scenario {name!r} was cancelled: its checks are not in the verdict"
+                                     for name in dynamic_cancelled]
+    return Group(Text("Warnings:", style="bold"), _bulleted("!", items))
 
 
 def check_detail(c: Any, counts: bool = True) -> str:
@@ -228,13 +234,16 @@ class TensionsTable(DataTable):
     def on_mount(self) -> None:
         self.cursor_type = "cell"
         self.zebra_stripes = True
+        # at 80 columns one load case fits beside the station columns: the station's name
+        # stays in sight when the arrows scroll the table to the others
+        self.fixed_columns = 1
 
     def show(self, result: Any) -> None:
         frame = result.to_frame()
         self.clear(columns=True)
         cols = list(frame.columns)
         for c in cols:
-            label = c
+            label = {"chainage_m": "chainage m", "elevation_m": "elevation m"}.get(c, c)
             if "/" in c:
                 m, lc = c.split("/", 1)
                 label = f"{m}/{LOAD_CASE_SHORT.get(lc, lc)} kN"
@@ -250,10 +259,8 @@ class TensionsTable(DataTable):
             self.add_row(*cells)
 
 
-def failing_lines(v: Verdict, limit: int = 8) -> Text:
-    out = Text()
-    for c in v.failing[:limit]:
-        out.append(f"  ✗ {describe(c)}\n", style="bold red")
+def failing_lines(v: Verdict, limit: int = 8) -> Table:
+    items = [describe(c) for c in v.failing[:limit]]
     if len(v.failing) > limit:
-        out.append(f"  ... and {len(v.failing) - limit} more (Checks tab)\n", style="bold red")
-    return out
+        items.append(f"... and {len(v.failing) - limit} more (Checks tab)")
+    return _bulleted("✗", items, "bold red")
