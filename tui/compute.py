@@ -73,6 +73,12 @@ class Change:
             return f"{self.label} [{self.load_case}] {shown} % ({span})"
         return f"{self.label} [{self.load_case}] {span}"
 
+    def short_text(self) -> str:
+        """Where a line is short: ``Effective tension [full] +3.2 %`` (a ratio as in :meth:`text`)."""
+        if self.result.relative and self.percent is not None:
+            return self.text().split(" (", 1)[0]
+        return self.text()
+
 
 def _same(a: float, b: float, digits: int) -> bool:
     if not (math.isfinite(a) and math.isfinite(b)):

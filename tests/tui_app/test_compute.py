@@ -18,6 +18,9 @@ def test_change_text_percent_and_ratio_by_hand():
     assert Change(KEY["slip_margin"], "full", 1.22, 1.08).text() == "Slip margin [full] 1.22 -> 1.08"
     # a change below 0.1 % still shows its size: 0.5 in 1000 is 0.05 %
     assert "+0.05 %" in Change(KEY["T1"], "full", 1000.0, 1000.5).text()
+    # where the line is short: the percent alone; a ratio has nothing to leave out
+    assert Change(KEY["effective_tension"], "full", 1000.0, 1032.0).short_text() == "Effective tension [full] +3.2 %"
+    assert Change(KEY["slip_margin"], "full", 1.22, 1.08).short_text() == "Slip margin [full] 1.22 -> 1.08"
 
 
 def test_the_summary_rows_are_the_cores_key_results():

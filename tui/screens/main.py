@@ -259,10 +259,18 @@ class MainScreen(Screen):
         if self.computing:
             self._status("computing…")
         elif self._changes or self._flips:
-            changes = [c.text() for c in self._changes]
-            items = self._flips[:1] + changes[:1] + self._flips[1:2] + changes[1:]
-            self._status(changed_line(items, self.query_one("#status").content_region.width or 78,
-                                      keep=2 if self._flips and changes else 1))
+            width = self.query_one("#status").content_region.width or 78
+            keep = 2 if self._flips and self._changes else 1
+            line = ""
+            # the flip and the first change in full, else the change without its numbers, else the
+            # flip alone (the two in full ran off the line at 100 columns, the count with them)
+            for short, k in ((False, keep), (True, keep), (True, 1)):
+                changes = [c.short_text() if short else c.text() for c in self._changes]
+                items = self._flips[:1] + changes[:1] + self._flips[1:2] + changes[1:]
+                line = changed_line(items, width, keep=k)
+                if len(line) <= width:
+                    break
+            self._status(line)
         else:
             note = note.replace("; press ctrl+t to add", "; ctrl+t adds")
             self._status(f"{self.elapsed_ms:.0f} ms · {note}" if self.elapsed_ms is not None else note)
