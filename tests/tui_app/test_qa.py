@@ -715,7 +715,8 @@ async def test_up_on_a_tables_first_row_goes_to_the_field_above(bc101_toml):
 async def test_the_status_line_with_a_flipped_check_fits_at_100_columns(bc101_toml):
     """The flip and the first change were kept in full whatever the width: at 100 columns
     'changed: belt safety factor, running [full]: pass -> FAIL; Effective tension [full] +6.5 %
-    (496.7' ran off the line, the count of the rest with it."""
+    (496.7' ran off the line, the count of the rest with it. Now the change by its percent,
+    and the count only where it fits (the Results tab lists every change)."""
     async with open_design(bc101_toml, (100, 30)) as (app, pilot, screen):
         await show_group(pilot, screen, "Material")
         await type_into(pilot, screen, "f-material--capacity_t_h", "11500")
@@ -723,5 +724,5 @@ async def test_the_status_line_with_a_flipped_check_fits_at_100_columns(bc101_to
         await wait_until(pilot, lambda: bool(screen._flips) and not screen.computing)
         status = screen.query_one("#status", Static)
         text = str(status.render())
-        assert text.startswith("changed: belt safety factor, running [full]: pass -> FAIL; ")
-        assert text.endswith("more (F4)") and len(text) <= status.content_region.width
+        assert text.startswith("changed: belt safety factor, running [full]: pass -> FAIL; Effective tension [full] +")
+        assert text.endswith(" %") and len(text) <= status.content_region.width

@@ -262,12 +262,13 @@ class MainScreen(Screen):
             width = self.query_one("#status").content_region.width or 78
             keep = 2 if self._flips and self._changes else 1
             line = ""
-            # the flip and the first change in full, else the change without its numbers, else the
-            # flip alone (the two in full ran off the line at 100 columns, the count with them)
-            for short, k in ((False, keep), (True, keep), (True, 1)):
+            # the flip and the first change in full, else the change by its percent, else the two
+            # without the count of the rest (F4 lists them), else the flip alone: the two in full
+            # ran off the line at 100 columns, the count with them
+            for short, k, counted in ((False, keep, True), (True, keep, True), (True, keep, False), (True, 1, True)):
                 changes = [c.short_text() if short else c.text() for c in self._changes]
                 items = self._flips[:1] + changes[:1] + self._flips[1:2] + changes[1:]
-                line = changed_line(items, width, keep=k)
+                line = changed_line(items if counted else items[:k], width, keep=k)
                 if len(line) <= width:
                     break
             self._status(line)
