@@ -13,17 +13,33 @@ from textual.widgets import DataTable, Static
 from conveyor_calc.static.results import key_results
 from conveyor_calc.verdict import Verdict, describe
 
-from ..compute import KEY_RESULTS, Change, fmt
+from ..compute import SUMMARY_RESULTS, Change
+from .checks import (
+    failing_summary, name_cell, rest_width, split_rule, value_rule_cell, value_rule_width,
+)
 
 LOAD_CASE_SHORT = {"full": "full", "empty": "empty", "inclines_loaded": "inclines", "declines_loaded": "declines"}
 
 
 class VerdictBar(Static):
-    """The verdict of the whole design, static and dynamic, where nobody can miss it."""
+    """The verdict of the whole design, static and dynamic, where nobody can miss it.
+
+    Three lines at most (at 80x24 the bar must leave the screen to the form): the text is
+    fitted to the bar's width, the failing check's name, value and rule first; every failing
+    check in full is the bar's tooltip and on the Checks tab (a click on the bar opens it)."""
+
+    LINES = 3
+
+    def __init__(self, *args: Any, **kw: Any) -> None:
+        super().__init__(*args, **kw)
+        self._shown: tuple | None = None
+        self._width = 0
 
     def show(self, v: Verdict | None, problems: int = 0, stale_dynamic: bool = False,
              dynamic_count: int = 0, computing: bool = False) -> None:
+        self._shown = (v, problems, stale_dynamic, dynamic_count, computing)
         self.remove_class("-pass", "-fail", "-invalid")
+        self.tooltip = None
         if v is None:
             if problems:
                 self.add_class("-invalid")
@@ -33,21 +49,37 @@ class VerdictBar(Static):
                 self.update("… computing" if computing else "no results yet")
             return
         self.add_class("-pass" if v.passed else "-fail")
-        if v.passed:
-            head = "✓ " + v.headline()
-        else:  # the bar stays short at 80 columns: the count, the worst two, the rest on the Checks tab
-            n = len(v.failing)
-            names = "; ".join(describe(c) for c in v.failing[:2])
-            more = f"; +{n - 2} more (F5 Checks)" if n > 2 else ""
-            head = f"✗ FAILS: {n} of {v.count} checks fail: {names}{more}"
-        dyn = (f" · dynamic: {dynamic_count} scenario{'s' if dynamic_count != 1 else ''}"
-               + (" (before the last edit: run again, ctrl+r)" if stale_dynamic else "")) if dynamic_count \
-            else " · dynamic: not run (ctrl+r)"
-        # the input problems first: at 80 columns the bar's third line is its last, and "these
-        # results are not of what you typed" must not be the part that is cut off
-        extra = f"{problems} input problem{'s' if problems != 1 else ''}: results of the last valid design · " \
+        width = self._width = self.content_region.width or max(self.app.size.width - 2, 20)
+        scenarios = f"{dynamic_count} scenario{'s' if dynamic_count != 1 else ''}"
+        if not dynamic_count:
+            tails = (" · dynamic: not run (ctrl+r)", "")
+        elif stale_dynamic:  # said shorter before it goes: results of another design are not to be missed
+            tails = (f" · dynamic: {scenarios} (before the last edit: run again, ctrl+r)",
+                     f" · dynamic: {scenarios}, before the last edit (ctrl+r)", " · dynamic: out of date (ctrl+r)")
+        else:
+            tails = (f" · dynamic: {scenarios}", "")
+        # the input problems first: "these results are not of what you typed" must never be cut off
+        prefix = f"{problems} input problem{'s' if problems != 1 else ''}: results of the last valid design · " \
             if problems else ""
-        self.update(Text(extra + head + dyn, style="bold"))
+        if v.passed:
+            text = failing_summary("✓ " + v.headline(), (), width, self.LINES, tails, prefix=prefix)
+        else:
+            head = f"✗ FAILS: {len(v.failing)} of {v.count} checks fail: "
+            text = failing_summary(head, v.failing, width, self.LINES, tails, more_hint=" (F5 Checks)",
+                                   prefix=prefix)
+            self.tooltip = "\n".join([f"{len(v.failing)} of {v.count} checks fail (F5 Checks):"]
+                                     + [f"✗ {describe(c)}" for c in v.failing[:12]]
+                                     + ([f"... and {len(v.failing) - 12} more"] if len(v.failing) > 12 else []))
+        self.update(Text(text, style="bold"))
+
+    def on_resize(self) -> None:
+        if self._shown is not None and self.content_region.width != self._width:
+            self.show(*self._shown)
+
+    def on_click(self) -> None:
+        tab = getattr(self.screen, "action_tab", None)
+        if tab is not None and self.has_class("-fail"):
+            tab("checks")
 
 
 def summary_renderable(result: Any, changes: list[Change], flips: list[str], methods_note: str,
@@ -60,19 +92,18 @@ def summary_renderable(result: Any, changes: list[Change], flips: list[str], met
         f"fill {cap.fill_cross_section_m2:.4f} m2, filling ratio {cap.filling_ratio:.2f}",
         (f", C = {result.secondary_coefficient:.3f}" if result.secondary_coefficient else ""),
         f", installed {result.installed_power_W / 1e3:,.0f} kW at {result.speed_m_s:g} m/s")
-    changed = {(c.label, c.load_case): c for c in changes}
+    changed = {(c.result.key, c.load_case) for c in changes}
     t = Table(box=None, pad_edge=False, expand=False, header_style="bold")
     t.add_column("quantity")
     t.add_column("unit")
     for lc in result.load_cases:
         t.add_column(LOAD_CASE_SHORT.get(lc, lc), justify="right")
-    for k in KEY_RESULTS:
+    for k in SUMMARY_RESULTS:
         cells = []
         for lc in result.load_cases:
-            value = fmt(k.get(result.governing(lc)), k.digits)
-            c = changed.get((k.label, lc))
-            cells.append(Text(value + (" *" if c else ""), style="bold" if c else ""))
-        t.add_row(k.label, k.unit, *cells)
+            c = (k.key, lc) in changed
+            cells.append(Text(k.text(result.governing(lc)) + (" *" if c else ""), style="bold" if c else ""))
+        t.add_row(k.short, k.unit, *cells)
     parts: list[Any] = [head, t]
     if changes or flips:
         lines = Text("What changed since the previous run (* above):\n", style="bold")
@@ -94,69 +125,107 @@ METHOD_ROWS = key_results("effective_tension", "main_resistance", "secondary_res
                           "takeup_force", "slip_margin", "belt_safety_factor")
 
 
-def methods_renderable(result: Any, load_case: str = "full") -> Table:
+def methods_renderable(result: Any, load_case: str = "full") -> Group:
     """The methods side by side for one load case."""
     lc = load_case if load_case in result.load_cases else result.load_cases[0]
-    t = Table(title=f"Methods side by side, load case {lc} (l: next load case)", title_justify="left", box=None,
-              header_style="bold")
+    t = Table(box=None, header_style="bold")
     t.add_column("quantity")
     t.add_column("unit")
     for m in result.methods:
         t.add_column(m + (" (gov.)" if m == result.governing_method else ""), justify="right")
     for k in METHOD_ROWS:  # a part of a total (the resistances) indented under it
         t.add_row(("  " if k.part_of else "") + k.short, k.unit, *[k.text(result.case(m, lc)) for m in result.methods])
+    # the title on a line of its own: as the table's title it wrapped to the table's width (one
+    # method: "... (l:" on one line, "next load case)" on the next, at any terminal width)
+    return Group(Text(f"Methods side by side, load case {lc} (l: next load case)", style="italic"), t)
+
+
+def _bulleted(mark: str, items: list[str], style: str = "") -> Table:
+    """``mark`` before each item, a wrapped item's lines under its first (a line that went
+    on under the mark read as a new item at 80 columns)."""
+    t = Table.grid(padding=(0, 1), pad_edge=False)
+    t.add_column(width=3, justify="right")
+    t.add_column(ratio=1)
+    for item in items:
+        t.add_row(Text(mark, style=style), Text(item, style=style))
     return t
 
 
-def warnings_renderable(result: Any, dynamic_cancelled: tuple[str, ...] = ()) -> Text:
-    out = Text()
+def warnings_renderable(result: Any, dynamic_cancelled: tuple[str, ...] = ()) -> Text | Group:
     if not result.warnings and not dynamic_cancelled:
-        out.append("Warnings: none", style="dim")
-        return out
-    out.append("Warnings:\n", style="bold")
-    for w in result.warnings:
-        out.append(f"  ! {w}\n")
-    for name in dynamic_cancelled:
-        out.append(f"  ! dynamic scenario {name!r} was cancelled: its checks are not in the verdict\n")
-    return out
+        return Text("Warnings: none", style="dim")
+    items = list(result.warnings) + [f"dynamic scenario {name!r} was cancelled: its checks are not in the verdict"
+                                     for name in dynamic_cancelled]
+    return Group(Text("Warnings:", style="bold"), _bulleted("!", items))
+
+
+def check_detail(c: Any, counts: bool = True) -> str:
+    """Where a check belongs, after its name: case or scenario, method, location, the rule's
+    note; ``not counted`` first for another method's check."""
+    _, note = split_rule(c.rule, c.unit)
+    parts = ["not counted" if not counts else "", c.scenario or c.load_case, c.method,
+             f"at {c.location}" if c.location else "", note]
+    return " · ".join(p for p in parts if p)
 
 
 class ChecksTable(DataTable):
     """Every check: the ones that decide the verdict first (failing on top), then the other
-    methods' checks for comparison."""
+    methods' checks for comparison.
+
+    Three columns at any width, so nothing is cut at 80: the verdict, the value over the rule,
+    and the check's name over where it belongs (case, method, location), wrapped in the rest
+    of the line. The columns are sized to the table's width, again when it changes."""
+
+    NAME_HEADER = "check  (case · method · where)"
 
     def on_mount(self) -> None:
         self.cursor_type = "row"
         self.zebra_stripes = True
-        # the numbers first and narrow, so the check's name stays in sight at 80 columns
-        for col, width in (("", 4), ("value", 11), ("rule", 15), ("check", None), ("case / scenario", None),
-                           ("method", None), ("where", None)):
-            self.add_column(col, width=width)
+        self._source: tuple | None = None
+        self._width = 0
 
     def show(self, v: Verdict | None, all_checks: list, problems: list) -> None:
         """``v`` None: no valid design yet (a new design, a fresh template): the input
         problems alone, so "F5 Checks lists them all" holds before the first result."""
-        self.clear()
-        for p in problems:
-            self.add_row(Text("INPUT", style="bold reverse red"), p.found, p.expected, str(p.path), "", "", "")
-        if v is None:
-            return
-        counted = set(map(id, v.checks))
-        for c in v.checks:
-            self._row(c, True)
-        for c in all_checks:
-            if id(c) not in counted and c.method != v.governing_method:
-                self._row(c, False)
+        self._source = (v, list(all_checks), list(problems))
+        self._build()
 
-    def _row(self, c: Any, counts: bool) -> None:
-        if c.passed:
-            mark = Text("pass", style="green" if counts else "dim green")
-        else:
-            mark = Text("FAIL", style="bold reverse red" if counts else "red")
-        value = f"{c.value:.4g} {c.unit}".strip()
-        self.add_row(mark, value, f"{c.rule} {c.unit}".strip(),
-                     c.name if counts else Text(c.name + " (not counted)", style="dim"),
-                     c.scenario or c.load_case, c.method or "-", c.location or "")
+    def on_resize(self) -> None:
+        if self._source is not None and self.size.width != self._width:
+            self._build()
+
+    def _build(self) -> None:
+        v, all_checks, problems = self._source
+        rows: list[tuple[Any, bool]] = []
+        if v is not None:
+            counted = set(map(id, v.checks))
+            rows = [(c, True) for c in v.checks]
+            rows += [(c, False) for c in all_checks if id(c) not in counted and c.method != v.governing_method]
+        # a hidden tab has no size yet: the screen's width until it is shown (then on_resize)
+        self._width = self.size.width
+        width = self.size.width or self.app.size.width
+        mark_w = 5 if problems else 4
+        vr_w = value_rule_width([c for c, _ in rows]) if rows else 5
+        name_w = rest_width(width, (mark_w, vr_w))
+        row = self.cursor_row
+        self.clear(columns=True)
+        self.add_column("", width=mark_w)
+        self.add_column("value", width=vr_w)
+        self.add_column(self.NAME_HEADER, width=name_w)
+        for p in problems:
+            self.add_row(Text("INPUT", style="bold reverse red"), "",
+                         name_cell(f"{p.path}: found {p.found}", f"expected {p.expected}", "bold"),
+                         height=None)
+        for c, counts in rows:
+            if c.passed:
+                mark = Text("pass", style="green" if counts else "dim green")
+            else:
+                mark = Text("FAIL", style="bold reverse red" if counts else "red")
+            style = ("bold" if not c.passed else "") if counts else "dim"
+            self.add_row(mark, value_rule_cell(c), name_cell(c.name, check_detail(c, counts), style),
+                         height=None)
+        if self.row_count:
+            self.move_cursor(row=min(row, self.row_count - 1), animate=False)
 
 
 class TensionsTable(DataTable):
@@ -165,13 +234,16 @@ class TensionsTable(DataTable):
     def on_mount(self) -> None:
         self.cursor_type = "cell"
         self.zebra_stripes = True
+        # at 80 columns one load case fits beside the station columns: the station's name
+        # stays in sight when the arrows scroll the table to the others
+        self.fixed_columns = 1
 
     def show(self, result: Any) -> None:
         frame = result.to_frame()
         self.clear(columns=True)
         cols = list(frame.columns)
         for c in cols:
-            label = c
+            label = {"chainage_m": "chainage m", "elevation_m": "elevation m"}.get(c, c)
             if "/" in c:
                 m, lc = c.split("/", 1)
                 label = f"{m}/{LOAD_CASE_SHORT.get(lc, lc)} kN"
@@ -187,10 +259,8 @@ class TensionsTable(DataTable):
             self.add_row(*cells)
 
 
-def failing_lines(v: Verdict, limit: int = 8) -> Text:
-    out = Text()
-    for c in v.failing[:limit]:
-        out.append(f"  ✗ {describe(c)}\n", style="bold red")
+def failing_lines(v: Verdict, limit: int = 8) -> Table:
+    items = [describe(c) for c in v.failing[:limit]]
     if len(v.failing) > limit:
-        out.append(f"  ... and {len(v.failing) - limit} more (Checks tab)\n", style="bold red")
-    return out
+        items.append(f"... and {len(v.failing) - limit} more (Checks tab)")
+    return _bulleted("✗", items, "bold red")
