@@ -241,11 +241,12 @@ def cmd_run(args, console: Console, keep: dict | None = None) -> int:
     dyn_results = None
     if design.scenarios and not args.no_dynamics:
         dyn_results, dynamic = _run_dynamics(design, result, console, args.quiet)
-    summary = build_summary(result, dynamic, dyn_results)
+    names = [s.name for s in design.scenarios]
+    summary = build_summary(result, dynamic, dyn_results, scenarios=names)
     not_finite = _finite_values(summary)
     warnings = list(result.warnings) + [f"{k}: not a finite number, written as null" for k in not_finite]
     from .verdict import verdict
-    v = verdict(result, dyn_results)
+    v = verdict(result, dyn_results, names)
     if not args.quiet:
         render_static(result, console)
         if dynamic:
@@ -273,7 +274,7 @@ def cmd_run(args, console: Console, keep: dict | None = None) -> int:
     if keep is not None:
         keep.update(design=design, result=result, dynamic=dyn_results, summary=summary, out=out)
     console.print(f"verdict: {v.headline()}", markup=False, highlight=False, soft_wrap=True,
-                  style="green" if v.passed else "bold red")
+                  style=("green" if v.complete else "yellow") if v.passed else "bold red")
     if getattr(args, "strict", False) and not v.passed:
         return EXIT_CHECKS_FAIL
     return EXIT_OK

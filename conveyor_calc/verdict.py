@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
-from typing import Any, Mapping
+from typing import Any, Mapping, Sequence
 
 from .static.results import Check, StaticResult
 
@@ -23,6 +23,14 @@ class Verdict:
 
     checks: tuple[Check, ...]
     governing_method: str
+    #: the design's dynamic scenarios whose checks are not in it (not run yet, or skipped):
+    #: a verdict that passes without them is not the design's verdict yet
+    not_run: tuple[str, ...] = ()
+
+    @property
+    def complete(self) -> bool:
+        """Every check of the design is in (no scenario left unrun)."""
+        return not self.not_run
 
     @property
     def failing(self) -> tuple[Check, ...]:
@@ -45,10 +53,14 @@ class Verdict:
         """The ``"verdict"`` block of the JSON summary."""
         return {"passed": self.passed, "checks": self.count, "failing": len(self.failing),
                 "failing_names": list(self.failing_names), "governing_method": self.governing_method,
-                "headline": self.headline()}
+                "headline": self.headline(), "complete": self.complete, "not_run": list(self.not_run)}
 
     def headline(self) -> str:
         """One line for a summary: ``"FAILS: 3 of 96 checks fail (...)"`` or ``"PASSES: all 96 checks pass"``."""
+        if self.passed and self.not_run:
+            n = len(self.not_run)
+            return (f"INCOMPLETE: all {self.count} checks run pass (governing method {self.governing_method}); "
+                    f"{n} dynamic scenario{'s' if n != 1 else ''} not run ({', '.join(self.not_run)})")
         if self.passed:
             return f"PASSES: all {self.count} checks pass (governing method {self.governing_method})"
         names = "; ".join(describe(c) for c in self.failing[:6])
@@ -159,12 +171,16 @@ def locate(c: Check, static: StaticResult, scenario: Any = None) -> str:
     return ""
 
 
-def verdict(static: StaticResult, dynamic: Mapping[str, Any] | None = None) -> Verdict:
+def verdict(static: StaticResult, dynamic: Mapping[str, Any] | None = None,
+            scenarios: Sequence[str] = ()) -> Verdict:
     """The verdict of the design: failing checks first, then the rest in their order.
-    A check that does not say where it governs is located by :func:`locate`."""
+    A check that does not say where it governs is located by :func:`locate`.
+    ``scenarios``: the names of the design's dynamic scenarios; those without results in
+    ``dynamic`` are the verdict's ``not_run`` (a pass without them is "INCOMPLETE")."""
     checks = collect_checks(static, dynamic)
     dyn = dynamic or {}
     checks = [c if c.location else replace(c, location=locate(c, static, dyn.get(c.scenario) if c.scenario else None))
               for c in checks]
     ordered = [c for c in checks if not c.passed] + [c for c in checks if c.passed]
-    return Verdict(tuple(ordered), static.governing_method)
+    done = set(dynamic or ())
+    return Verdict(tuple(ordered), static.governing_method, tuple(s for s in scenarios if s not in done))

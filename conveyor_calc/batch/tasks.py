@@ -56,9 +56,11 @@ def key_results(result, dynamic: dict | None) -> dict[str, Any]:
     return out
 
 
-def verdict_columns(result, dynamic: dict | None) -> dict[str, Any]:
-    v = verdict(result, dynamic)
-    return {"verdict": "PASSES" if v.passed else "FAILS", "checks": v.count, "failing": len(v.failing),
+def verdict_columns(result, dynamic: dict | None, scenarios=()) -> dict[str, Any]:
+    """The verdict of one design as batch columns: PASSES, FAILS, or INCOMPLETE (every check
+    run passes, but ``scenarios`` of the design were not run, e.g. ``--no-dynamics``)."""
+    v = verdict(result, dynamic, scenarios)
+    return {"verdict": ("PASSES" if v.complete else "INCOMPLETE") if v.passed else "FAILS", "checks": v.count, "failing": len(v.failing),
             "failing_checks": "; ".join(describe(c) for c in v.failing)}
 
 
@@ -104,7 +106,7 @@ def run_design(job: dict[str, Any]) -> dict[str, Any]:
         result, dynamic = keep["result"], keep.get("dynamic")
         row["status"] = "done"
         row["conveyor"] = result.conveyor
-        row.update(verdict_columns(result, dynamic))
+        row.update(verdict_columns(result, dynamic, [s.name for s in keep["design"].scenarios]))
         row.update(key_results(result, dynamic))
         row["warnings"] = len(result.warnings)
         row["output"] = str(keep.get("out") or "")
@@ -141,7 +143,7 @@ def run_point(job: dict[str, Any]) -> dict[str, Any]:
         row["status"], row["error"] = _error_row(exc)
     else:
         row["status"] = "done"
-        row.update(verdict_columns(result, dynamic))
+        row.update(verdict_columns(result, dynamic, [s.name for s in design.scenarios]))
         row.update(key_results(result, dynamic))
     row["seconds"] = round(time.perf_counter() - t0, 3)
     return row

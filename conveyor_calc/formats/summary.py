@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 import math
 from pathlib import Path
-from typing import Any
+from typing import Any, Sequence
 
 from ..static.results import CaseResult, Check, StaticResult
 from ..verdict import check_record, checks_from_summary, locate, verdict
@@ -71,17 +71,18 @@ def _check_entry(ch: Check) -> dict[str, Any]:
 
 
 def build_summary(result: StaticResult, dynamic: dict[str, Any] | None = None,
-                  dynamic_results: Any = None) -> dict[str, Any]:
+                  dynamic_results: Any = None, scenarios: Sequence[str] = ()) -> dict[str, Any]:
     """The JSON summary.
 
     ``dynamic`` is the summarised dynamics (``dynamics.scenarios.summarise``), merged in as
     ``"dynamic"``; ``dynamic_results`` the scenario results themselves, whose checks count
     in the verdict (when only ``dynamic`` is given, its checks are read back from it).
     ``all_checks_passed``, ``"checks"`` and ``"verdict"`` come from :func:`conveyor_calc.verdict.verdict`:
-    the governing method's static checks, the design checks and every scenario's checks.
+    the governing method's static checks, the design checks and every scenario's checks;
+    ``scenarios`` (the design's scenario names) makes those not run the verdict's ``not_run``.
     """
     dyn_checks: Any = dynamic_results if dynamic_results is not None else checks_from_summary(dynamic)
-    v = verdict(result, dyn_checks)
+    v = verdict(result, dyn_checks, scenarios)
     cap = result.capacity
     static: dict[str, Any] = {}
     for lc in result.load_cases:

@@ -345,7 +345,7 @@ def verdict_of(ctx: ResultContext):
     """The verdict of the run (static governing method, design checks, every scenario)."""
     from ..verdict import verdict
     dyn = ctx.dynamic if hasattr(ctx.dynamic, "items") else None
-    return verdict(ctx.static, dyn)
+    return verdict(ctx.static, dyn, [s.name for s in ctx.design.scenarios])
 
 
 # -- Static Tensions -------------------------------------------------------------------------

@@ -159,8 +159,24 @@ def test_strict_exits_3_and_still_writes_the_results(tmp_path, monkeypatch, caps
 
 
 def test_strict_exits_0_when_everything_passes(tmp_path, capsys):
-    assert cli.main(["run", str(passing_bc101(tmp_path)), "--no-dynamics", "--quiet", "--strict"]) == 0
+    design = passing_bc101(tmp_path)
+    text = design.read_text()
+    no_scenarios = tmp_path / "no_scenarios.toml"
+    no_scenarios.write_text(text[:text.index("[[scenarios]]")])
+    assert cli.main(["run", str(no_scenarios), "--quiet", "--strict"]) == 0
     assert "verdict: PASSES: all" in capsys.readouterr().out
+
+
+def test_skipped_scenarios_make_a_pass_incomplete(tmp_path, capsys):
+    """Every check run passes, but the design's scenarios were skipped (--no-dynamics): the
+    verdict says it is not complete and names them, in the console and the JSON; --strict
+    still exits 0 (no check fails)."""
+    js = tmp_path / "v.json"
+    assert cli.main(["run", str(passing_bc101(tmp_path)), "--no-dynamics", "--quiet", "--strict",
+                     "--json", str(js)]) == 0
+    assert "verdict: INCOMPLETE: all" in capsys.readouterr().out
+    v = json.loads(js.read_text())["verdict"]
+    assert v["passed"] is True and v["complete"] is False and v["not_run"] == ["braking", "start full"]
 
 
 def test_a_failing_static_check_alone_fails_strict(tmp_path, capsys):

@@ -155,7 +155,9 @@ def test_checks_pass_fail_with_conditional_formatting(tmp_path, bc101):
     assert rows[0][0] == first.name and rows[0][2] == ("ISO 5048" if first.method else None)
     rules = [(str(cf.sqref), rule.formula) for cf in ws.conditional_formatting for rule in cf.rules]
     assert (f"H9:H{8 + len(rows)}", ['"PASS"']) in rules and (f"H9:H{8 + len(rows)}", ['"FAIL"']) in rules
-    assert ws["A5"].value.startswith("VERDICT: FAILS" if v.failing else "VERDICT: PASSES")
+    # written without the design's scenarios run: a pass is not claimed, the sheet says what is missing
+    assert ws["A5"].value.startswith("VERDICT: FAILS" if v.failing else "VERDICT: INCOMPLETE")
+    assert v.failing or all(s.name in ws["A5"].value for s in design.scenarios)
     assert [r[7] for r in rows] == sorted((r[7] for r in rows), reverse=False)  # FAIL sorts before PASS
 
 

@@ -44,7 +44,8 @@ async def test_open_sample_from_the_start_screen_and_see_the_verdict():
         await pilot.press("enter")
         screen = await main_ready(pilot)
         bar = text_of(screen.query_one("#verdict"))
-        assert ("PASSES" in bar) or ("FAILS" in bar)
+        # BC101 has scenarios that have not run: no pass is claimed before they have
+        assert "NOT YET A VERDICT" in bar and "ctrl+r" in bar and "PASSES" not in bar
         assert screen.result is not None and screen.result.conveyor == "BC101"
         await pilot.press("f4")
         assert "Effective tension" in text_of(screen.query_one("#summary"))

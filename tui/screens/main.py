@@ -71,7 +71,7 @@ class MainScreen(Screen):
         Binding("ctrl+z", "undo", "Undo"),
         Binding("ctrl+y", "redo", "Redo", show=False),
         Binding("ctrl+r", "dynamics", "Dynamics"),
-        Binding("ctrl+t", "toggle_methods", "All methods"),
+        Binding("ctrl+t", "toggle_methods", "All methods", show=False),  # (the status line says so)
         Binding("ctrl+o", "open", "Open", show=False),
         Binding("ctrl+g", "groups", "Groups", show=False),
         Binding("l", "next_load_case", "Load case", show=False),
@@ -242,14 +242,16 @@ class MainScreen(Screen):
             self.query_one(ChecksTable).show(None, [], self.validation.problems if self.validation else [])
             self._status("fix the problems on the Design tab to see results" if problems else "")
             return
-        v = verdict(self.result, self.dynamic_results)
+        v = verdict(self.result, self.dynamic_results, [s.name for s in self.design.scenarios])
         bar.show(v, problems, self.dynamic_stale, len(self.dynamic_results or {}))
         note = compute.all_methods_label(self.result, self.all_methods).replace("press m", "press ctrl+t")
         self.query_one("#summary", Static).update(
             summary_renderable(self.result, self._changes, self._flips, note, self.elapsed_ms))
         self.query_one("#failing", Static).update(
             Group(Text("Failing checks (they decide the verdict):", style="bold"), failing_lines(v))
-            if v.failing else Text("✓ every check that decides the verdict passes", style="green"))
+            if v.failing else Text("✓ every check that decides the verdict passes", style="green") if v.complete
+            else Text(f"every check run passes; not run yet: {', '.join(v.not_run)} (ctrl+r runs the dynamics, "
+                      "whose checks count in the verdict)", style="yellow"))
         self.query_one("#methods", Static).update(methods_renderable(self.result, self.methods_load_case))
         self.query_one("#warnings", Static).update(warnings_renderable(self.result, self.dynamic_cancelled))
         self.query_one(ChecksTable).show(v, list(self.result.checks) + list(self.result.design_checks),

@@ -38,7 +38,7 @@ class VerdictBar(Static):
     def show(self, v: Verdict | None, problems: int = 0, stale_dynamic: bool = False,
              dynamic_count: int = 0, computing: bool = False) -> None:
         self._shown = (v, problems, stale_dynamic, dynamic_count, computing)
-        self.remove_class("-pass", "-fail", "-invalid")
+        self.remove_class("-pass", "-fail", "-invalid", "-incomplete")
         self.tooltip = None
         if v is None:
             if problems:
@@ -48,19 +48,28 @@ class VerdictBar(Static):
             else:
                 self.update("… computing" if computing else "no results yet")
             return
-        self.add_class("-pass" if v.passed else "-fail")
+        self.add_class(("-pass" if v.complete else "-incomplete") if v.passed else "-fail")
         width = self._width = self.content_region.width or max(self.app.size.width - 2, 20)
+        # the input problems first: "these results are not of what you typed" must never be cut off
+        prefix = f"{problems} input problem{'s' if problems != 1 else ''}: results of the last valid design · " \
+            if problems else ""
         scenarios = f"{dynamic_count} scenario{'s' if dynamic_count != 1 else ''}"
+        if v.passed and not v.complete:
+            # not a pass yet: the dynamic checks count in the verdict and have not been run
+            n = len(v.not_run)
+            head = f"… NOT YET A VERDICT: the {v.count} static checks pass"
+            tails = (f"; {n} dynamic scenario{'s' if n != 1 else ''} not run ({', '.join(v.not_run)}): "
+                     "ctrl+r runs them", f"; {n} dynamic scenario{'s' if n != 1 else ''} not run: ctrl+r",
+                     "; dynamics not run: ctrl+r")
+            self.update(Text(failing_summary(head, (), width, self.LINES, tails, prefix=prefix), style="bold"))
+            return
         if not dynamic_count:
-            tails = (" · dynamic: not run (ctrl+r)", "")
+            tails = (" · the design has no dynamic scenarios", "")
         elif stale_dynamic:  # said shorter before it goes: results of another design are not to be missed
             tails = (f" · dynamic: {scenarios} (before the last edit: run again, ctrl+r)",
                      f" · dynamic: {scenarios}, before the last edit (ctrl+r)", " · dynamic: out of date (ctrl+r)")
         else:
             tails = (f" · dynamic: {scenarios}", "")
-        # the input problems first: "these results are not of what you typed" must never be cut off
-        prefix = f"{problems} input problem{'s' if problems != 1 else ''}: results of the last valid design · " \
-            if problems else ""
         if v.passed:
             text = failing_summary("✓ " + v.headline(), (), width, self.LINES, tails, prefix=prefix)
         else:
