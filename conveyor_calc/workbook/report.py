@@ -32,6 +32,10 @@ LEFT, RIGHT, CENTER = Alignment(horizontal="left"), Alignment(horizontal="right"
 WRAP_LEFT = Alignment(horizontal="left", vertical="top", wrap_text=True)
 BIG_PASS = Font(name=style.FONT, color="006100", bold=True, size=13)
 BIG_FAIL = Font(name=style.FONT, color="9C0006", bold=True, size=13)
+BIG_INCOMPLETE = Font(name=style.FONT, color="7F6000", bold=True, size=13)
+INCOMPLETE_FILL = PatternFill("solid", start_color="FFF2CC", end_color="FFF2CC")
+MIDDLE = Alignment(vertical="center")
+WRAP_MIDDLE = Alignment(horizontal="left", vertical="center", wrap_text=True)
 LABEL_FONT = Font(name=style.FONT, color="595959")
 
 #: column widths: left panel A-D, a gap E, right panel F-L
@@ -235,25 +239,31 @@ def fill_summary(ws, design: Design, result: StaticResult, v: Verdict,
             lab = ws.cell(row=row, column=lc, value=label)
             lab.font = LABEL_FONT
             lab.border = style.BOX
+            lab.alignment = MIDDLE  # level with a value that wraps to two lines
             ws.merge_cells(start_row=row, start_column=v0, end_row=row, end_column=v1)
             cell = ws.cell(row=row, column=v0, value=value or None)
             cell.font = style.HEAD_FONT
-            cell.alignment = LEFT
+            cell.alignment = Alignment(horizontal="left", vertical="center")
             if isinstance(value, _dt.date):
                 cell.number_format = "yyyy-mm-dd"
             if isinstance(value, str) and len(value) > 1.1 * sum(WIDTHS[get_column_letter(j)]
                                                                  for j in range(v0, v1 + 1)):
-                cell.alignment = WRAP_LEFT
+                cell.alignment = WRAP_MIDDLE
                 cell.font = Font(name=style.FONT, bold=True, size=9)
                 ws.row_dimensions[row].height = 26
         row += 1
     row += 1
 
     # -- the verdict
-    _text_row(ws, row, "VERDICT: " + v.headline().split(":")[0] + (
-        f": all {v.count} checks pass" if v.passed else f": {len(v.failing)} of {v.count} checks fail")
-        + f" (the static checks by {G_}, the design checks and every dynamic scenario's checks)",
-        font=BIG_PASS if v.passed else BIG_FAIL, fill=PASS_FILL if v.passed else FAIL_FILL)
+    if v.passed and not v.complete:  # no pass is claimed before every scenario has run
+        _text_row(ws, row, f"VERDICT: INCOMPLETE: all {v.count} checks run pass (the static checks by {G_} and the "
+                  f"design checks); dynamic scenarios not run: {', '.join(v.not_run)}",
+                  font=BIG_INCOMPLETE, fill=INCOMPLETE_FILL)
+    else:
+        _text_row(ws, row, "VERDICT: " + v.headline().split(":")[0] + (
+            f": all {v.count} checks pass" if v.passed else f": {len(v.failing)} of {v.count} checks fail")
+            + f" (the static checks by {G_}, the design checks and every dynamic scenario's checks)",
+            font=BIG_PASS if v.passed else BIG_FAIL, fill=PASS_FILL if v.passed else FAIL_FILL)
     ws.row_dimensions[row].height = 20
     row += 1
     shown = v.failing[:5]

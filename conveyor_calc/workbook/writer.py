@@ -699,7 +699,9 @@ def write_checks_sheet(wb: Workbook, ctx: ResultContext) -> list[str]:
         last = row - 1
     ws.freeze_panes = "A9"
     style.print_setup(ws, landscape=True)
-    ws.print_title_rows = "1:2"
+    # the column heads on every printed page (the two tables share them): a page of checks
+    # without "Value / Rule / Result" over them cannot be read
+    ws.print_title_rows = "8:8"
     ws.print_area = f"A1:H{last}"
     style.paginate(ws, last, ncol, keep)
     return [CHECKS_SHEET]
