@@ -169,13 +169,18 @@ async def test_refused_workbook_save_offers_save_as(bc101_xlsx, monkeypatch):
         assert screen.doc.path == target
 
 
+async def _edit_then_quit(app, pilot, screen) -> None:
+    """An unsaved edit (the belt speed), then ctrl+q: the confirm dialog is up."""
+    await show_group(pilot, screen, "Belt", enter=True)
+    await type_into(pilot, screen, "f-belt--speed_m_s", "5")
+    await pilot.press("ctrl+q")
+    await wait_until(pilot, lambda: isinstance(app.screen, ConfirmScreen))
+
+
 @sync
 async def test_quit_with_unsaved_changes_asks_first(bc101_toml):
     async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
-        await show_group(pilot, screen, "Belt", enter=True)
-        await type_into(pilot, screen, "f-belt--speed_m_s", "5")
-        await pilot.press("ctrl+q")
-        await wait_until(pilot, lambda: isinstance(app.screen, ConfirmScreen))
+        await _edit_then_quit(app, pilot, screen)
         await pilot.press("escape")  # Escape closes the dialog: nothing happens
         await wait_until(pilot, lambda: isinstance(app.screen, MainScreen))
         assert app.is_running
@@ -236,10 +241,7 @@ async def test_new_design_from_the_template_then_save_as_toml(tmp_path):
 @sync
 async def test_quit_save_first_saves_then_quits(bc101_toml):
     async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
-        await show_group(pilot, screen, "Belt", enter=True)
-        await type_into(pilot, screen, "f-belt--speed_m_s", "5")
-        await pilot.press("ctrl+q")
-        await wait_until(pilot, lambda: isinstance(app.screen, ConfirmScreen))
+        await _edit_then_quit(app, pilot, screen)
         app.screen.query_one("#save").press()
         await wait_until(pilot, lambda: not app.is_running)
     assert "speed_m_s = 5\n" in bc101_toml.read_text(encoding="utf-8")

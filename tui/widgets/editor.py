@@ -471,19 +471,20 @@ class Editor(Widget):
             t.reload()
 
     # -- edits ------------------------------------------------------------------------------------
+    def _typed(self, w, text: str) -> None:
+        """A keystroke in a field: into the document (one undo step per run of typing)."""
+        if self.doc.set_text(w.block.path, w.spec.key, text, coalesce=True):
+            self.post_message(DesignEdited(f"{w.block.path}.{w.spec.key}", typing=True))
+
     @on(Input.Changed, "FieldInput")
     def _input_changed(self, event: Input.Changed) -> None:
-        w = event.input
-        assert isinstance(w, FieldInput)
-        if self.doc.set_text(w.block.path, w.spec.key, event.value, coalesce=True):
-            self.post_message(DesignEdited(f"{w.block.path}.{w.spec.key}", typing=True))
+        assert isinstance(event.input, FieldInput)
+        self._typed(event.input, event.value)
 
     @on(TextArea.Changed, "FieldText")
     def _text_changed(self, event: TextArea.Changed) -> None:
-        w = event.text_area
-        assert isinstance(w, FieldText)
-        if self.doc.set_text(w.block.path, w.spec.key, w.text, coalesce=True):
-            self.post_message(DesignEdited(f"{w.block.path}.{w.spec.key}", typing=True))
+        assert isinstance(event.text_area, FieldText)
+        self._typed(event.text_area, event.text_area.text)
 
     @on(Select.Changed, "FieldSelect")
     def _select_changed(self, event: Select.Changed) -> None:
