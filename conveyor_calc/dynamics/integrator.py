@@ -1590,7 +1590,6 @@ def simulate(model: ChainModel, t_end: float, *, dt: float | None = None, cfl: f
     ctl.mass.flags.writeable = False
     ctl.table_index.flags.writeable = False
     slip_nodes = set(int(i) for i in dr_node)
-    kmax_of: list[float] = []  # steepest slope of each table, computed at the first table update
 
     def take_material(n):
         """Apply a controller's mass and table updates (see :class:`ControlState`)."""
@@ -1618,10 +1617,9 @@ def simulate(model: ChainModel, t_end: float, *, dt: float | None = None, cfl: f
                 raise ValueError("table_update: one table index per element, within the model's tables")
             # the stable step was taken with each element's own table: a new table may not be
             # stiffer (the sag laws of one belt all tend to its EA; a 1 % margin for rounding)
-            if not kmax_of:
-                kmax_of.extend(_table_kmax(t) for t in model.tables)
-            k = np.asarray(kmax_of)
-            if np.any(k[new] > k[model.table_index[els]] * 1.01):
+            k_new = np.array([_table_kmax(model.tables[i]) for i in new])
+            k_old = np.array([_table_kmax(model.tables[i]) for i in model.table_index[els]])
+            if np.any(k_new > k_old * 1.01):
                 raise ValueError("table_update: a table stiffer than the one the stable time step was computed with")
             if credit and els.size:
                 q = (els + 1) % N

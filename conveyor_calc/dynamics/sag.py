@@ -542,8 +542,8 @@ class TensionTable:
     ``U`` holds the strain-energy density ``\int_{eps_slack}^{eps} T d eps`` [N] at the nodes,
     exact for the piecewise-linear law (used by the integrator's energy balance).
 
-    With the defaults (``tol = 1e-6``) a table has about 10,000-15,000 nodes, takes ~0.2 s to
-    build (cached per law by :meth:`SagLaw.table`) and is within 1e-6 of the exact law over its
+    With the defaults (``tol = 1e-6``) a table has about 3,000-15,000 nodes, takes 15-100 ms to
+    build (:meth:`from_law`; cached per law by :meth:`SagLaw.table`) and is within 1e-6 of the exact law over its
     range (the tests check 1e-5).
     """
 

@@ -84,6 +84,12 @@ MATERIAL_INTERVAL_S = 0.25  # material on the move is advanced at this interval 
 HISTORY_BUDGET_BYTES = 256e6
 
 
+def history_bytes(out_dt: float, duration_s: float, n_nodes: int, n_elements: int) -> float:
+    """Bytes of a run's time history at the output interval ``out_dt`` [s]: float64 values,
+    2 per node (displacement, velocity), 1 per element (tension), 4 of the take-up, per sample."""
+    return 8.0 * (2 * n_nodes + n_elements + 4) * (duration_s / out_dt + 2)
+
+
 def history_output_interval_s(out_dt: float, duration_s: float, n_nodes: int, n_elements: int,
                               budget_bytes: float = HISTORY_BUDGET_BYTES) -> float:
     """The output interval [s] that keeps the history of a run within ``budget_bytes``:
@@ -95,11 +101,10 @@ def history_output_interval_s(out_dt: float, duration_s: float, n_nodes: int, n_
     >>> history_output_interval_s(0.05, 3600.0, 739, 738)   # one hour of BC101: 1.3 GB at 0.05 s
     0.25
     """
-    per_sample = 8.0 * (2 * n_nodes + n_elements + 4)
-    samples = duration_s / out_dt + 2
-    if samples * per_sample <= budget_bytes:
+    need = history_bytes(out_dt, duration_s, n_nodes, n_elements)
+    if need <= budget_bytes:
         return out_dt
-    k = math.ceil(samples * per_sample / budget_bytes)
+    k = math.ceil(need / budget_bytes)
     return round(out_dt * k, 9)
 
 
@@ -801,7 +806,7 @@ def simulate_scenario(design: Design, static: StaticResult, scenario: Scenario,
                                        HISTORY_BUDGET_BYTES)
     if fitted != out_dt:
         history_note = (f"dynamics.output_interval_s: {out_dt:g} s would keep "
-                        f"{8.0 * (2 * mesh.n_nodes + mesh.n_elements + 4) * scenario.duration_s / out_dt / 1e9:.1f} GB "
+                        f"{history_bytes(out_dt, scenario.duration_s, mesh.n_nodes, mesh.n_elements) / 1e9:.1f} GB "
                         f"of time history for this {scenario.duration_s:g} s scenario; the histories are kept every "
                         f"{fitted:g} s instead (peaks, least tensions and their times still see every time step)")
         out_dt = fitted
