@@ -462,8 +462,12 @@ class CaseSolver:
 
     # -- the march -----------------------------------------------------------------------
     def state(self, takeup_force_N: float, start: bool | str = False, guess: np.ndarray | None = None,
-              tol_N: float = TENSION_TOLERANCE_N, max_iter: int = 200) -> LoopState:
-        """Tensions for a given take-up force; ``start`` False / True, or a mode of :data:`MODES`."""
+              tol_N: float = TENSION_TOLERANCE_N, max_iter: int = 200, mean_N: float | None = None) -> LoopState:
+        """Tensions for a given take-up force; ``start`` False / True, or a mode of :data:`MODES`.
+
+        ``mean_N`` given: the take-up force is not given but follows from the loop's mean
+        tension (a held take-up, :meth:`state_for_mean_tension`); ``takeup_force_N`` is then
+        only the level of the first guess."""
         mode = start if isinstance(start, str) else ("start" if start else "run")
         if mode not in MODES:
             raise ValueError(f"unknown state {mode!r}; expected one of {MODES}")
@@ -489,9 +493,17 @@ class CaseSolver:
             inertia = self.mass_kg * a if a != 0.0 else np.zeros_like(resist)
             dT = resist + inertia - drive
             newT = np.empty_like(T)
-            t0 = 0.5 * (takeup_force_N - dT[tu])
             steps = dT[self.order]
-            newT[self.order_nodes] = t0 + np.concatenate(([0.0], np.cumsum(steps[:-1])))
+            newT[self.order_nodes] = np.concatenate(([0.0], np.cumsum(steps[:-1])))
+            if mean_N is None:
+                t0 = 0.5 * (takeup_force_N - dT[tu])
+            else:
+                # the march gives the tensions up to the level t0 at the take-up; the mean is
+                # t0 plus the mean of the march (the node weights sum to 1), so the level that
+                # gives the held mean is exact in every iteration, and T_in + T_out gives the force
+                t0 = mean_N - float(self._mean_weights @ newT)
+                takeup_force_N = 2.0 * t0 + float(dT[tu])
+            newT += t0
             if iterations > RELAX_AFTER_ITERATIONS:
                 # a tension-dependent drag at a low tension can make the plain iteration
                 # settle into a two-cycle (found by the property tests): averaging the last
@@ -608,19 +620,30 @@ class CaseSolver:
         Tm = 0.5 * (T[self.start_node] + T[self.end_node])
         return float((L * Tm).sum() / L.sum())
 
-    def state_for_mean_tension(self, mean_N: float, start: bool | str = False) -> LoopState:
+    @property
+    def _mean_weights(self) -> np.ndarray:
+        """Node weights w with w @ T = :meth:`mean_tension_N` (half of each segment's share
+        of the loop length at either end; they sum to 1)."""
+        if not hasattr(self, "_mean_w"):
+            w = np.zeros(len(self.loop.nodes))
+            half = 0.5 * self.length_m / self.length_m.sum()
+            np.add.at(w, self.start_node, half)
+            np.add.at(w, self.end_node, half)
+            self._mean_w = w
+        return self._mean_w
+
+    def state_for_mean_tension(self, mean_N: float, start: bool | str = False,
+                               guess: np.ndarray | None = None) -> LoopState:
         """Fixed take-up: the state whose mean tension equals ``mean_N`` (the belt length
         between fixed pulleys cannot change, so with a linear elastic belt the mean strain
-        and so the mean tension are the same in every load case)."""
-        force = 2.0 * mean_N
-        state = None
-        for _ in range(100):
-            state = self.state(force, start, None if state is None else state.tension_N)
-            err = mean_N - self.mean_tension_N(state)
-            if abs(err) < 0.5:
-                break
-            force += 2.0 * err
-        return state
+        and so the mean tension are the same in every load case).
+
+        One tension iteration with the level set by the mean (``state(mean_N=...)``), not a
+        search over the take-up force round whole tension iterations. ``guess``: tensions to
+        start from (a neighbouring state), moved to the mean ``mean_N``."""
+        if guess is not None:
+            guess = guess + (mean_N - float(self._mean_weights @ guess))
+        return self.state(2.0 * mean_N, start, guess, mean_N=mean_N)
 
     def slip_margins(self, state: LoopState) -> list[tuple[DrivePulley, float, float, float]]:
         """(drive pulley, tight N, slack N, margin) for every drive pulley."""
