@@ -575,26 +575,36 @@ class CaseSolver:
         the upper bound of the deceleration (:meth:`_drive_and_acceleration`). ``held``: the
         take-up keeps the belt length through the stop (a fixed take-up, or a winch that
         holds during braking), so the stop has the running state's mean tension."""
+        # every step starts from the previous step's states, moved by half the change of
+        # force (T_in + T_out = F: every tension rises by that much but for the change of the
+        # tension-dependent drag), so each solve needs only the few iterations of that change
         force = self._initial_force()
         run = st = None
+        moved = 0.0
         for _ in range(100):
-            run = self.state(force, "run", None if run is None else run.tension_N)
-            st = self.state(force, "start", None if st is None else st.tension_N)
+            run = self.state(force, "run", None if run is None else run.tension_N + moved)
+            st = self.state(force, "start", None if st is None else st.tension_N + moved)
             short = self.shortfall_N(run, st)
             if abs(short) < 1.0:
                 break
             # T_in + T_out = F at the take-up: raising both by `short` needs 2 x short
-            force = max(force + 2.0 * short, 1.0)
+            new = max(force + 2.0 * short, 1.0)
+            moved, force = 0.5 * (new - force), new
         if not stopping:
             return force, run, st
         # then up from the running and starting size until the stop meets sag too: the force
         # only rises, so the stop is never solved at a force below what running needs (where
-        # a hard brake can leave a tension-dependent drag without a solution)
+        # a hard brake can leave a tension-dependent drag without a solution). A held stop
+        # starts from the running state (the same mean tension), then from the last stop
         sp = None
+        moved = 0.0
         for _ in range(100):
             try:
-                sp = (self.state_for_mean_tension(self.mean_tension_N(run), "stop") if held
-                      else self.state(force, "stop", None if sp is None else sp.tension_N))
+                if held:
+                    sp = self.state_for_mean_tension(self.mean_tension_N(run), "stop",
+                                                     run.tension_N if sp is None else sp.tension_N)
+                else:
+                    sp = self.state(force, "stop", None if sp is None else sp.tension_N + moved)
             except RuntimeError:  # no converged stop at this force: try a larger one
                 sp = None
                 short = 0.25 * force
@@ -603,8 +613,9 @@ class CaseSolver:
                 if short < 1.0:
                     break
             force += 2.0 * short
-            run = self.state(force, "run", run.tension_N)
-            st = self.state(force, "start", st.tension_N)
+            moved = short
+            run = self.state(force, "run", run.tension_N + moved)
+            st = self.state(force, "start", st.tension_N + moved)
         else:
             raise RuntimeError("take-up sizing for the stop did not converge in 100 steps "
                                "(set [takeup] force_kN, or size_for_stopping = false)")
