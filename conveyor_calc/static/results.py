@@ -4,9 +4,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
-import pandas as pd
+
+if TYPE_CHECKING:  # pandas is imported where a frame is built: the terminal UI's first screen
+    import pandas as pd  # reads the plain columns and starts ~0.15 s sooner without it
 
 from .capacity import Capacity
 from .loop import Loop
@@ -136,8 +139,14 @@ class StaticResult:
     def to_frame(self, start: bool = False) -> pd.DataFrame:
         """One row per station: chainage, elevation, strand, and the tension (kN) per
         load case and method (columns ``"<method>/<load case>"``)."""
+        import pandas as pd
+
+        return pd.DataFrame(self.station_columns(start))
+
+    def station_columns(self, start: bool = False) -> dict[str, list | np.ndarray]:
+        """The columns of :meth:`to_frame` as plain lists and arrays, in its order."""
         nodes = self.loop.nodes
-        data = {
+        data: dict[str, list | np.ndarray] = {
             "station": [n.name for n in nodes],
             "strand": [n.strand for n in nodes],
             "chainage_m": [n.chainage_m for n in nodes],
@@ -145,10 +154,12 @@ class StaticResult:
         }
         for (m, lc), c in self.cases.items():
             data[f"{m}/{lc}"] = (c.tension_start_N if start else c.tension_N) / 1e3
-        return pd.DataFrame(data)
+        return data
 
     def segments_frame(self, method: str, load_case: str) -> pd.DataFrame:
         """One row per segment: the resistances (kN) that make up the tension rise."""
+        import pandas as pd
+
         c = self.case(method, load_case)
         segs = self.loop.segments
         nodes = self.loop.nodes
@@ -171,6 +182,8 @@ class StaticResult:
     def summary_frame(self) -> pd.DataFrame:
         """One row per (load case, method): every key result (:data:`KEY_RESULTS`) in its
         display unit, columns ``<key>_<unit>`` (``effective_tension_kN``, ``slip_margin``)."""
+        import pandas as pd
+
         rows = []
         for (m, lc), c in self.cases.items():
             row: dict[str, object] = {"load_case": lc, "method": m}
@@ -179,6 +192,8 @@ class StaticResult:
         return pd.DataFrame(rows)
 
     def checks_frame(self) -> pd.DataFrame:
+        import pandas as pd
+
         return pd.DataFrame([{
             "check": c.name, "load_case": c.load_case, "method": c.method, "value": c.value,
             "rule": c.rule, "unit": c.unit, "passed": c.passed} for c in self.checks])

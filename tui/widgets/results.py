@@ -248,20 +248,20 @@ class TensionsTable(DataTable):
         self.fixed_columns = 1
 
     def show(self, result: Any) -> None:
-        frame = result.to_frame()
+        columns = result.station_columns()
         self.clear(columns=True)
-        cols = list(frame.columns)
+        cols = list(columns)
         for c in cols:
             label = {"chainage_m": "chainage m", "elevation_m": "elevation m"}.get(c, c)
             if "/" in c:
                 m, lc = c.split("/", 1)
                 label = f"{m}/{LOAD_CASE_SHORT.get(lc, lc)} kN"
             self.add_column(label, key=c)
-        for _, r in frame.iterrows():
+        for i in range(len(columns["station"])):
             cells = []
             for c in cols:
-                v = r[c]
-                if isinstance(v, float):
+                v = columns[c][i]
+                if isinstance(v, float):  # numpy float64 is a float
                     cells.append(Text(f"{v:,.1f}", justify="right"))
                 else:
                     cells.append(str(v))
