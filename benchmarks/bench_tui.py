@@ -7,13 +7,15 @@
 - edit -> updated results: from the keystroke that changes ``material.capacity_t_h`` to the
   results on screen, best of 5 (this includes the 150 ms debounce that lets a user finish
   typing), with the worker's own compute time;
-- baselines measured in the same run: the quick static run alone (governing method and
+- baselines measured in the same run: an empty Textual app's start-up (the floor set by
+  Python and Textual), the quick static run alone (governing method and
   ISO 5048, what each edit computes) and every method (what ctrl+t and a save compute).
 """
 
 from __future__ import annotations
 
 import asyncio
+import resource
 import subprocess
 import sys
 import time
@@ -40,10 +42,33 @@ asyncio.run(go())
 """
 
 
-def startup_s() -> float:
-    out = subprocess.run([sys.executable, "-c", CHILD, repr(time.time()), str(SAMPLE)], capture_output=True,
+# the floor set by Python and Textual themselves: an app with one static line, to its first screen
+EMPTY = r"""
+import asyncio, sys, time
+t0 = float(sys.argv[1])
+from textual.app import App
+from textual.widgets import Static
+class Empty(App):
+    def compose(self):
+        yield Static("conveyor_calc")
+async def go():
+    app = Empty()
+    async with app.run_test(size=(120, 40)) as pilot:
+        await pilot.pause()
+        print(time.time() - t0)
+asyncio.run(go())
+"""
+
+
+def startup_s(child: str = CHILD) -> tuple[float, float]:
+    """(wall, CPU) seconds of a fresh process to its first full screen; the CPU time (user +
+    system of the child) is the figure to read on a shared host, where the wall time varies."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    out = subprocess.run([sys.executable, "-c", child, repr(time.time()), str(SAMPLE)], capture_output=True,
                          text=True, cwd=ROOT, check=True)
-    return float(out.stdout.strip().splitlines()[-1])
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return float(out.stdout.strip().splitlines()[-1]), cpu
 
 
 async def edit_times(n: int) -> tuple[list[float], list[float]]:
@@ -93,10 +118,15 @@ def main() -> list[tuple[str, float, str]]:
     design = load_design(SAMPLE)
     quick = best_of(lambda: compute.run(design), 10)
     full = best_of(lambda: compute.run(design, True), 3)
-    start = min(startup_s() for _ in range(3))
+    starts = [startup_s() for _ in range(3)]
+    empties = [startup_s(EMPTY) for _ in range(3)]
+    start, start_cpu = min(w for w, _ in starts), min(c for _, c in starts)
+    empty, empty_cpu = min(w for w, _ in empties), min(c for _, c in empties)
     totals, computes = asyncio.run(edit_times(5))
     rows = [
         ("start-up to the first full screen (fresh process)", start, "target < 2 s"),
+        ("  its CPU time (user + system)", start_cpu, f"{start_cpu / empty_cpu:.1f} x the empty app's"),
+        ("baseline: an empty Textual app to its first screen", empty, f"CPU {empty_cpu * 1e3:.0f} ms"),
         ("edit -> updated results on screen (incl. 150 ms debounce)", min(totals), "target < 0.3 s"),
         ("  of which the worker's validation + static run", min(computes), f"{min(computes) / quick:.1f} x quick run"),
         ("baseline: quick static run (governing + iso5048)", quick, "1.0"),
