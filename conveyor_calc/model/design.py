@@ -627,8 +627,8 @@ class SpecialResistance:
 
     SPEC: ClassVar[tuple[FieldSpec, ...]] = (
         _spec("name", "name", kind=TEXT, required=True),
-        _spec("force_kN", "force_N", "kN", KN, required=True, minimum=0, maximum=10000),
-        _spec("chainage_m", "chainage_m", "m", required=True),
+        _spec("force_kN", "force_N", "kN", KN, required=True, minimum=0, maximum=10000, label="Force"),
+        _spec("chainage_m", "chainage_m", "m", required=True, label="Chainage"),
         _spec("strand", "strand", kind=CHOICE, choices=("carry", "return"), default="carry"),
     )
 
@@ -790,7 +790,7 @@ class Scenario:
         _spec("name", "name", kind=TEXT, required=True),
         _spec("kind", "kind", kind=CHOICE, choices=SCENARIO_KINDS, required=True),
         _spec("load", "load", kind=CHOICE, choices=LOAD_CASES, default="full"),
-        _spec("duration_s", "duration_s", "s", default=60.0, minimum=1, maximum=3600),
+        _spec("duration_s", "duration_s", "s", default=60.0, minimum=1, maximum=3600, label="Duration"),
         _spec("ramp_s", "ramp_s", "s", default=None, minimum=0, exclusive_min=True, maximum=3600, label="Speed ramp time"),
         _spec("s_curve", "s_curve", kind=BOOL, default=True, label="S-curve ramp"),
         _spec("trip_at_s", "trip_at_s", "s", default=None, minimum=0, maximum=3600, label="Trip time (aborted start)"),

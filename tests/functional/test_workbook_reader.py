@@ -106,6 +106,35 @@ def test_inputs_are_found_by_label_when_the_names_are_deleted(filled, bc101):
     assert read_workbook(edit(filled, drop)) == bc101
 
 
+def test_the_former_headings_of_unlabelled_columns_still_import(tmp_path):
+    """Templates before session 4 headed three table columns with their keys ('Force kn',
+    'Chainage m', 'Duration s'); the headings now say 'Force', 'Chainage', 'Duration'. A
+    workbook with the old headings and no defined names must still read the same."""
+    data = worked_example_dict()
+    data["special"] = [{"name": "plough", "force_kN": 1.5, "chainage_m": 500, "strand": "return"}]
+    data["scenarios"] = [{"name": "start", "kind": "start", "duration_s": 45}]
+    design = design_from_dict(design_to_dict(design_from_dict(copy.deepcopy(data))))
+    path = tmp_path / "old.xlsx"
+    filled_template(design_to_dict(design)).save(path)
+    old = {"Force": "Force kn", "Chainage": "Chainage m", "Duration": "Duration s"}
+
+    def former(wb):
+        for n in list(wb.defined_names):
+            if n.startswith(("special.", "scenarios.")):
+                del wb.defined_names[n]
+        seen = set()
+        for sheet in ("Standard", "Scenarios"):
+            for row in wb[sheet].iter_rows():
+                for c in row:
+                    if c.value in old and (sheet, c.value) not in seen:
+                        seen.add((sheet, c.value))
+                        c.value = old[c.value]
+        assert {v for _, v in seen} >= {"Force", "Duration"}
+    got = read_workbook(edit(path, former))
+    assert got.standard.special == design.standard.special != ()
+    assert got.scenarios[0].duration_s == pytest.approx(45.0)
+
+
 def test_a_name_moved_by_inserted_rows_is_followed(filled, bc101):
     """Excel moves a defined name when rows are inserted above it; the importer follows the name."""
     def move(wb):
