@@ -19,7 +19,7 @@ from typing import Any, Mapping
 from openpyxl import Workbook
 from openpyxl.comments import Comment
 from openpyxl.styles import Alignment
-from openpyxl.utils import get_column_letter, quote_sheetname
+from openpyxl.utils import get_column_letter, quote_sheetname, range_boundaries
 from openpyxl.workbook.defined_name import DefinedName
 from openpyxl.worksheet.datavalidation import DataValidation
 
@@ -429,6 +429,74 @@ def print_layout(ws, sheet: SheetLayout, sizes: dict[str, int] | None = None,
     else:
         ws.row_breaks.brk = []
     return ranges
+
+
+def _rows_of_name(wb, name: str) -> tuple[str, int, int, int] | None:
+    """(sheet, column, first row, last row) of a defined name over one column, or None."""
+    dn = wb.defined_names.get(name)
+    if dn is None or "!" not in (dn.attr_text or "") or "," in dn.attr_text:
+        return None
+    sheet, ref = dn.attr_text.rsplit("!", 1)
+    try:
+        c1, r1, c2, r2 = range_boundaries(ref.replace("$", ""))
+    except (TypeError, ValueError):
+        return None
+    if c1 != c2 or r1 is None or r2 is None:
+        return None
+    return sheet.strip("'").replace("''", "'"), c1, r1, r2
+
+
+def extend_print_areas(wb) -> list[str]:
+    """Grow the print range of every long table to its filled rows and ``SPARE_ROWS`` blank
+    ones: rows an engineer typed below the printed part of a table (the importer reads them)
+    would otherwise be left off the paper that is handed in. Called on every write of the
+    results into a workbook (a re-run, a save from the terminal UI).
+
+    Only a print range that ends inside a table (as :func:`print_layout` shortens one) is
+    moved, and only down; the table is found by its defined names, so rows inserted above it
+    are followed. The note under the table's title says how many rows print now, if it is
+    still the template's note. Returns what was extended, for the log ("Profile: rows 8-30")."""
+    done = []
+    for sheet in SHEETS:
+        if sheet.name not in wb.sheetnames:
+            continue
+        ws = wb[sheet.name]
+        areas = [a for a in str(ws.print_area or "").split(",") if a]
+        if not areas:
+            continue
+        bounds = []
+        for a in areas:
+            try:
+                bounds.append(list(range_boundaries(a.rsplit("!", 1)[-1].replace("$", ""))))
+            except (TypeError, ValueError):
+                bounds = []  # a print area this program did not write: left as it is
+                break
+        changed = False
+        for b in sheet.blocks:
+            if not b.table:
+                continue
+            cols = [_rows_of_name(wb, b.name(spec)) for spec in b.specs]
+            ref = cols[0]
+            if ref is None or ref[0] != sheet.name:
+                continue
+            _, _, first, last = ref
+            filled = [r for r in range(first, last + 1)
+                      if any(c is not None and ws.cell(row=r, column=c[1]).value not in (None, "") for c in cols)]
+            if not filled:
+                continue
+            want = min(last, filled[-1] + SPARE_ROWS)
+            for bd in bounds:
+                if bd[1] is not None and bd[3] is not None and bd[1] <= first <= bd[3] < want and bd[3] < last:
+                    bd[3] = want
+                    changed = True
+                    done.append(f"{sheet.name}: rows {first}-{want}")
+                    placed = Placed(b, first - 4, first, last)
+                    note = ws.cell(row=placed.note_row, column=1).value
+                    if isinstance(note, str) and note.startswith(_table_note(b)):
+                        _set_table_note(ws, placed, want - first + 1 if want < last else None)
+        if changed:
+            ws.print_area = [f"{get_column_letter(c1)}{r1}:{get_column_letter(c2)}{r2}" for c1, r1, c2, r2 in bounds]
+    return done
 
 
 # -- filling ---------------------------------------------------------------------------------

@@ -40,7 +40,7 @@ from .dynamic_sheets import dynamic_frames, dynamic_sheet_name, scenario_names, 
 from .style import FAIL_FILL, FAIL_FONT, PASS_FILL, PASS_FONT
 from .layout import INFO_SHEET, INPUT_SHEETS
 from .quickload import MARKER, PROPERTY
-from .template import filled_template
+from .template import extend_print_areas, filled_template
 
 
 
@@ -274,6 +274,8 @@ def replace_result_sheets(wb: Workbook, ctx: ResultContext) -> list[str]:
     for ws in new:
         no_negative_zero(ws)
     wb._sheets = before[:position] + new + before[position:]
+    # the input sheets print every row they hold (rows typed below a table's printed part)
+    extend_print_areas(wb)
     props = [p for p in wb.custom_doc_props if p.name != PROPERTY]
     wb.custom_doc_props.props = props
     wb.custom_doc_props.append(StringProperty(name=PROPERTY, value=json.dumps(written)))

@@ -154,6 +154,38 @@ def test_long_tables_print_their_filled_rows_and_a_few_blank_ones(workbook, bc10
                              else {"profile": 6 + 5, "return_profile": 5})
 
 
+def test_rows_typed_below_the_printed_part_of_a_table_print_after_a_rerun(tmp_path):
+    """An engineer types 14 more profile points into BC101's workbook (the sheet printed the
+    first 11 rows of the profile) and runs it: the results go into the workbook, the profile
+    prints every point and 5 blank rows, the note says so, and the rest prints as before."""
+    from conveyor_calc.cli import main
+    from conveyor_calc.workbook.reader import read_workbook
+
+    path = tmp_path / "bc101.xlsx"
+    shutil.copy(WORKBOOKS["bc101"], path)
+    wb = openpyxl.load_workbook(path)
+    ws = wb["Profile"]
+    before = print_ranges(ws)
+    first = next(p for p in place(next(s for s in SHEETS if s.name == "Profile")) if p.block.path == "profile")
+    rows = [[ws.cell(row=r, column=c).value for c in range(1, 5)] for r in range(first.first_row, first.first_row + 6)]
+    extra = [[650 + 1000 * k / 15, -1.5 + 52.5 * k / 15, None, None] for k in range(1, 15)]  # on the 650-1650 grade
+    for i, row in enumerate(rows[:4] + extra + rows[4:]):
+        for c, v in enumerate(row, start=1):
+            ws.cell(row=first.first_row + i, column=c, value=v)
+    wb.save(path)
+    assert main(["run", str(path), "--no-dynamics"]) in (0, 1)
+    assert len(read_workbook(path).profile) == 20
+    wb = openpyxl.load_workbook(path)
+    ws = wb["Profile"]
+    after = print_ranges(ws)
+    assert after[0][3] == first.first_row + 20 + 5 - 1  # 20 points and 5 blank rows
+    assert after[1:] == before[1:] and after[0][:3] == before[0][:3]
+    assert "Printed: the first 25 rows" in ws.cell(row=first.note_row, column=1).value
+    # a second run changes nothing more
+    assert main(["run", str(path), "--no-dynamics"]) in (0, 1)
+    assert print_ranges(openpyxl.load_workbook(path)["Profile"]) == after
+
+
 def test_every_printed_page_fits_and_no_table_is_split_by_a_break(workbook):
     """Each print range, cut at the manual breaks, holds no more than a page at Excel's
     fit-to-width scale (neither printer breaks a page of its own), and a break never falls
