@@ -359,7 +359,7 @@ class ProfilePoint:
         _spec("elevation_m", "elevation_m", "m", required=True, minimum=-10000, maximum=10000, label="Elevation"),
         _spec("name", "name", kind=TEXT, default="", label="Point name"),
         _spec("radius_m", "radius_m", "m", default=None, minimum=0, exclusive_min=True, label="Vertical curve radius",
-              help="Radius of the vertical curve at this change of grade; none: a kink (the check gives the radius needed)"),
+              help="Radius of the vertical curve at this change of grade; none: a kink (checked as a curve over one idler pitch; the check gives the radius needed)"),
     )
 
     def __post_init__(self):

@@ -104,7 +104,31 @@ def test_a_change_of_grade_without_radius_is_a_kink_and_reports_the_radius_neede
     del d["profile"][2]["radius_m"]
     r = run_static(design_from_dict(d), ISO)
     c = _by(r, "concave curve, carry: belt lift-off", "concave curve")
-    assert not c.passed and c.value == 0.0 and c.limit > 300 and "kink" in c.rule
+    p = d["profile"]
+    change = (math.atan2(p[3]["elevation_m"] - p[2]["elevation_m"], p[3]["chainage_m"] - p[2]["chainage_m"])
+              - math.atan2(p[2]["elevation_m"] - p[1]["elevation_m"], p[2]["chainage_m"] - p[1]["chainage_m"]))
+    # the kink is a curve over one idler pitch: 0.019 rad at 1.2 m, about 63 m against > 300 m needed
+    assert c.value == pytest.approx(d["idlers"]["carry"]["spacing_m"] / change)
+    assert not c.passed and c.limit > 300 and "kink" in c.rule and "idler pitch" in c.rule
+
+
+def test_a_kink_is_a_curve_over_one_idler_pitch_small_survey_changes_pass_real_kinks_fail():
+    """Lift-off at a kink: the belt spans straight between idler sets and leaves the set at the
+    kink when T |change| exceeds the weight of one span, q g a: the lift-off radius rule at
+    R = a / |change|. Survey points a few centimetres off a straight grade are no curves to
+    design; a 5 degree change of grade without a curve is."""
+    for bump_m, passes in ((0.02, True), (50 * math.tan(math.radians(5.0)), False)):
+        d = worked_example_dict()
+        d["profile"] = [{"chainage_m": 0, "elevation_m": 0}, {"chainage_m": 500, "elevation_m": -bump_m},
+                        {"chainage_m": 1000, "elevation_m": 0}]  # concave, carry and return
+        r = run_static(design_from_dict(d), ISO)
+        lift = [c for c in r.design_checks if "lift-off" in c.name]
+        assert lift and all("idler pitch" in c.rule for c in lift)
+        assert all(c.passed == passes for c in lift), [(c.name, c.value, c.limit) for c in lift]
+        a = d["idlers"]["carry"]["spacing_m"]
+        change = 2 * math.atan2(bump_m, 500)
+        carry = next(c for c in lift if "carry" in c.name)
+        assert carry.value == pytest.approx(a / change)
 
 
 def test_convex_curve_against_a_fibre_by_fibre_model():
@@ -328,7 +352,7 @@ def test_dol_start_uses_the_motor_curve_the_design_has():
     assert c.passed == (c.value >= c.limit)
 
 
-# -- any design: the checks run, are well formed, and a kink never passes -----------------------
+# -- any design: the checks run and are well formed -----------------------
 
 
 @settings(max_examples=25, deadline=None)
@@ -358,7 +382,7 @@ def test_design_checks_run_on_any_conveyor(rolls, trough, ret_rolls, dip, rise, 
         assert isinstance(c.passed, bool) and c.location and c.load_case in r.load_cases
         assert not math.isnan(c.value) and not math.isnan(c.limit)
         if "curve" in c.name and "idler" not in c.name and radius is None:
-            assert not c.passed and c.value == 0.0  # a kink never passes
+            assert "kink" in c.rule and c.value > 0  # a curve over one idler pitch
     grade_change = abs(math.atan2(rise - dip, 600) - math.atan2(dip, 400)) > 1e-6
     assert any("lift-off" in c.name for c in r.design_checks) == (grade_change and
                                                                  math.atan2(rise - dip, 600) > math.atan2(dip, 400))

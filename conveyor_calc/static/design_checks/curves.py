@@ -2,6 +2,13 @@
 
 At a change of grade the belt follows a curve of radius R (``[[profile]] radius_m``); a
 change of grade without a radius is a kink, and the checks report the radius it needs.
+A kink is checked as a curve over one idler pitch a, R = a / |change of grade| (this
+program's model, said in the check's rule): the belt spans straight between idler sets and
+turns over the set at the kink, so it lifts off there when T |change| > q g a, the weight of
+one span holding it down, which is the lift-off rule below at that radius; and the edge
+fibre's extra length (h - z_mean) |change| is taken up over that pitch. A survey profile's
+small changes of grade pass (0.0005 rad at a 1.2 m pitch: R = 2400 m); a real kink does not
+(5 degrees: R = 14 m).
 
 Concave curve (the curve's centre above the belt): the belt lifts off the idlers when its
 tension's pull towards the centre of the curve, T / R per metre, exceeds the weight that
@@ -153,13 +160,30 @@ def convex_edge_limit_N(modulus_N_m: float, height_m: float, width_m: float, rad
     return (admissible_N_m - modulus_N_m * height_m / radius_m) * width_m
 
 
+def kink_radius_m(pitch_m: float, change_rad: float) -> float:
+    """The radius a kink (a change of grade without a curve) amounts to: the change taken over
+    one idler pitch, R = a / |change| (see the module's notes).
+
+    A survey point 0.0005 rad off the grade at a 1.2 m pitch, and a 5 degree kink:
+
+    >>> round(kink_radius_m(1.2, 0.0005)), round(kink_radius_m(1.2, math.radians(5.0)), 1)
+    (2400, 13.8)
+    """
+    return pitch_m / abs(change_rad) if change_rad else math.inf
+
+
 def _check(ctx: Context, v: Vertex, what: str, need_m: float, lc: str, state: str, why: str,
            note: str = "") -> Check:
     kind = "concave" if v.concave else "convex"
     given = v.radius_m
-    value = given if given is not None else 0.0
-    kink = note if given is not None else "; no radius_m given: a kink"
-    passed = given is not None and given >= need_m
+    if given is None:
+        idl = ctx.design.carry_idlers if v.strand == CARRY else ctx.design.return_idlers
+        value = kink_radius_m(idl.spacing_m, v.change_rad)
+        kink = (f"; no radius_m given: a kink of {abs(v.change_rad):.4f} rad, taken as a curve over one "
+                f"idler pitch, {idl.spacing_m:g} m / {abs(v.change_rad):.4f} = {value:.0f} m")
+    else:
+        value, kink = given, note
+    passed = value >= need_m
     rule = f">= {need_m:.0f} m ({why}, {state}{kink})"
     return Check(f"{kind} curve, {v.strand}: {what}", value, need_m, "m", passed, rule, lc, ctx.method,
                  location=v.where)
