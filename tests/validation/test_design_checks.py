@@ -422,6 +422,26 @@ def test_transient_concave_check_against_a_synthetic_envelope(bc101):
                                              rel=1e-6)
 
 
+def test_a_kink_is_checked_in_a_transient_as_a_curve_over_one_idler_pitch():
+    """BC101 with the curve at 550 m built as a kink: its transient checks take R = a / change
+    (a 1.2 m pitch over 0.019 rad: about 63 m), the edges go slack below E (h - z_mean) B / R."""
+    dd = sample_dict("bc101")
+    del dd["profile"][2]["radius_m"]
+    d = design_from_dict(dd)
+    x = np.arange(0.0, 1820.0, 5.0)
+    checks = curves.transient_curve_checks(d, _Envelope(x, np.full_like(x, 150.0), np.full_like(x, 400.0)))
+    at = [c for c in checks if c.location.startswith("concave curve (chainage 550")]
+    assert {c.name for c in at} == {"concave curve, carry: least transient tension (edge buckling)",
+                                    "concave curve, carry: largest transient tension (lift-off)"}
+    p = dd["profile"]
+    change = math.atan2(p[3]["elevation_m"] - p[2]["elevation_m"], 100) - math.atan2(p[2]["elevation_m"] -
+                                                                                    p[1]["elevation_m"], 100)
+    R = dd["idlers"]["carry"]["spacing_m"] / change
+    edge = next(c for c in at if "edge buckling" in c.name)
+    assert edge.limit == pytest.approx(150e6 * H_EDGE * (1 - S_W / B) * B / R / 1e3, rel=1e-9)
+    assert "a kink" in edge.rule and edge.passed == (150.0 >= edge.limit)
+
+
 def test_braking_bc101_lets_the_concave_curve_edges_go_slack_as_the_paper_finds(bc101):
     """Beavers, Morrison & Rea: during braking a period of low tension at BC101's concave curve.
     The braking scenario's least tension along the curve's end at 650 m falls to less than half

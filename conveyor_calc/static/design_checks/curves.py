@@ -243,7 +243,7 @@ def transient_curve_checks(design, scenario) -> list[Check]:
     ``strand``, ``min_tension_kN``, ``max_tension_kN``), as
     :class:`conveyor_calc.dynamics.scenarios.ScenarioResult`. A curve's extent is its tangent
     length R |change of grade| / 2 either side of the change of grade (at least one element).
-    Kinks are left to the static checks (they fail there).
+    A kink is a curve over one idler pitch, as in the static checks (``at R ... m, a kink``).
     """
     from ..loop import build_loop
     env = scenario.envelope_frame()
@@ -256,13 +256,15 @@ def transient_curve_checks(design, scenario) -> list[Check]:
     step = float(np.median(np.abs(np.diff(ch)))) if len(ch) > 1 else 0.0
     out: list[Check] = []
     for v in vertices(ctx):
-        if not v.radius_m or v.node is None:
+        if v.node is None:
             continue
-        reach = max(0.5 * v.radius_m * abs(v.change_rad), step)
+        idl = d.carry_idlers if v.strand == CARRY else d.return_idlers
+        R = v.radius_m if v.radius_m else kink_radius_m(idl.spacing_m, v.change_rad)
+        at = f"R {R:.0f} m" + ("" if v.radius_m else ", a kink")
+        reach = max(0.5 * R * abs(v.change_rad), step)
         sel = (strand == v.strand) & (np.abs(ch - v.chainage_m) <= reach + 1e-9)
         if not np.any(sel):
             continue
-        idl = d.carry_idlers if v.strand == CARRY else d.return_idlers
         h, z_mean, _ = fibre_heights(B, idl.rolls, idl.trough_angle_rad, centre_roll_m(d, idl))
         lc = scenario.load_case
         q, slope = _hold_down_kg_m(ctx, v.node, lc)
@@ -272,17 +274,18 @@ def transient_curve_checks(design, scenario) -> list[Check]:
         if not v.concave:
             if h > 0:  # transient peaks count against the starting (momentary) safety factor
                 adm = d.criteria.edge_tension_limit * ctx.rated_tension_N_m(True)
-                top = convex_edge_limit_N(E, h - z_mean, B, v.radius_m, adm)
+                top = convex_edge_limit_N(E, h - z_mean, B, R, adm)
                 out.append(Check(f"convex curve, {v.strand}: largest transient tension (edge stress)", t_max / 1e3,
                                  top / 1e3, "kN", t_max <= top, f"<= {top / 1e3:.0f} (edge at {adm / 1e3:.0f} kN/m "
-                                 f"at R {v.radius_m:.0f} m)", lc, **kw))
+                                 f"at {at})", lc, **kw))
             continue
         if h > 0:
-            slack = edge_slack_tension_N(E, h - z_mean, B, v.radius_m)
+            slack = edge_slack_tension_N(E, h - z_mean, B, R)
             out.append(Check(f"concave curve, {v.strand}: least transient tension (edge buckling)", t_min / 1e3,
                              slack / 1e3, "kN", t_min >= slack,
-                             f">= {slack / 1e3:.0f} (edges slack below it at R {v.radius_m:.0f} m)", lc, **kw))
-        lift = v.radius_m * q * G * math.cos(slope)
+                             f">= {slack / 1e3:.0f} (edges slack below it at {at})", lc, **kw))
+        lift = R * q * G * math.cos(slope)
         out.append(Check(f"concave curve, {v.strand}: largest transient tension (lift-off)", t_max / 1e3, lift / 1e3,
-                         "kN", t_max <= lift, f"<= {lift / 1e3:.0f} (R q g cos delta, {q:.0f} kg/m)", lc, **kw))
+                         "kN", t_max <= lift, f"<= {lift / 1e3:.0f} (R q g cos delta, {q:.0f} kg/m"
+                         + ("" if v.radius_m else f", {at}") + ")", lc, **kw))
     return out
