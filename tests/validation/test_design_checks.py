@@ -109,7 +109,7 @@ def test_a_change_of_grade_without_radius_is_a_kink_and_reports_the_radius_neede
               - math.atan2(p[2]["elevation_m"] - p[1]["elevation_m"], p[2]["chainage_m"] - p[1]["chainage_m"]))
     # the kink is a curve over one idler pitch: 0.019 rad at 1.2 m, about 63 m against > 300 m needed
     assert c.value == pytest.approx(d["idlers"]["carry"]["spacing_m"] / change)
-    assert not c.passed and c.limit > 300 and "kink" in c.rule and "idler pitch" in c.rule
+    assert not c.passed and c.limit > 300 and "a kink" in c.rule and "idler pitch" in c.rule
 
 
 def test_a_kink_is_a_curve_over_one_idler_pitch_small_survey_changes_pass_real_kinks_fail():

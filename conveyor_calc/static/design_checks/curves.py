@@ -179,8 +179,8 @@ def _check(ctx: Context, v: Vertex, what: str, need_m: float, lc: str, state: st
     if given is None:
         idl = ctx.design.carry_idlers if v.strand == CARRY else ctx.design.return_idlers
         value = kink_radius_m(idl.spacing_m, v.change_rad)
-        kink = (f"; no radius_m given: a kink of {abs(v.change_rad):.4f} rad, taken as a curve over one "
-                f"idler pitch, {idl.spacing_m:g} m / {abs(v.change_rad):.4f} = {value:.0f} m")
+        # the kink as a curve over one idler pitch: R = pitch / change (module notes)
+        kink = f"; no radius_m: a kink, {idl.spacing_m:g} m idler pitch / {abs(v.change_rad):.4f} rad = {value:.0f} m"
     else:
         value, kink = given, note
     passed = value >= need_m
