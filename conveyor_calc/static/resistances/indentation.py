@@ -66,11 +66,26 @@ from functools import lru_cache
 from typing import Callable, NamedTuple, Sequence
 
 import numpy as np
-from scipy.optimize import brentq
-from scipy.special import gammainc
 
 from ..tables import usable_width_m
 from .rubber import PronySeries, Rubber, as_prony
+
+
+def brentq(f: Callable[[float], float], lo: float, hi: float, **kw) -> float:
+    """scipy's Brent root finder, imported on first use: importing scipy.optimize takes about
+    0.3 s, and the idler checks of every method import this module for the trough geometry
+    (the terminal UI's first static run waited for it)."""
+    from scipy.optimize import brentq as _brentq
+
+    return _brentq(f, lo, hi, **kw)
+
+
+def gammainc(a, x):
+    """scipy's regularised lower incomplete gamma function, imported on first use (scipy.special
+    takes about 0.1 s to import; only the analytical method's indentation needs it)."""
+    from scipy.special import gammainc as _gammainc
+
+    return _gammainc(a, x)
 
 __all__ = [
     "G_N_PER_KG",
