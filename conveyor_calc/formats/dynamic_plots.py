@@ -210,6 +210,55 @@ def plot_drives(res, path: Path, title: str, t_max: float) -> Path:
     return _save(fig, path)
 
 
+def front_segments(drives_s_m, carry_lo_m: float, carry_hi_m: float, loop_m: float,
+                   speed_m_s: dict, t0_s: float, t_max_s: float) -> list[tuple]:
+    """The straight lines of the space-time map: from each drive (its loop coordinate), one
+    front against the travel direction and one with it, at each strand's wave speed, wrapping
+    round the loop's ends (0 = loop_m), until both reach the far terminal (the tail for a
+    drive at the head end, the head for one at the tail end), cut at t_max_s. Returns
+    (strand, s_from, s_to, t_from, t_to) pieces; the carry strand is carry_lo_m..carry_hi_m.
+
+    A head drive of a 1000 m loop (carry 500..990 m), carry front at 500 m/s:
+
+    >>> segs = front_segments([995.0], 500.0, 990.0, 1000.0, {"carry": 500.0, "return": 1000.0}, 0.0, 10.0)
+    >>> [(n, a, b, round(t1, 3)) for n, a, b, t0, t1 in segs if n == "carry"]
+    [('carry', 990.0, 500.0, 0.985)]
+    """
+    out = []
+
+    def walk(s_a: float, direction: int, s_stop: float) -> None:
+        remaining = ((s_stop - s_a) * direction) % loop_m
+        pos, t_a = s_a, t0_s
+        while remaining > 1e-9 and t_a < t_max_s:
+            if direction > 0:
+                pos = 0.0 if pos >= loop_m else pos
+                on_carry = carry_lo_m <= pos < carry_hi_m
+                bound = carry_hi_m if on_carry else (carry_lo_m if pos < carry_lo_m else loop_m)
+            else:
+                pos = loop_m if pos <= 0.0 else pos
+                on_carry = carry_lo_m < pos <= carry_hi_m
+                bound = carry_lo_m if on_carry else (carry_hi_m if pos > carry_hi_m else 0.0)
+            name = "carry" if on_carry else "return"
+            c = speed_m_s.get(name, 0.0)
+            if not c > 0:
+                return
+            step = min(abs(bound - pos), remaining)
+            s_b, t_b = pos + direction * step, t_a + step / c
+            if t_b > t_max_s:  # cut at the top of the plot
+                s_b, t_b = pos + direction * c * (t_max_s - t_a), t_max_s
+            if step > 0:
+                out.append((name, pos, s_b, t_a, t_b))
+            pos, t_a, remaining = pos + direction * step, t_b, remaining - step
+
+    for sd in drives_s_m:
+        d_tail = min((sd - carry_lo_m) % loop_m, (carry_lo_m - sd) % loop_m)
+        d_head = min((sd - carry_hi_m) % loop_m, (carry_hi_m - sd) % loop_m)
+        far = carry_lo_m if d_head <= d_tail else carry_hi_m
+        walk(sd, -1, far)
+        walk(sd, +1, far)
+    return out
+
+
 def plot_spacetime(res, path: Path, title: str) -> Path:
     """Tension change from the start, over distance along the belt (from the take-up) and
     time, with lines at the strands' wave speeds starting at each drive pulley when the event
@@ -230,28 +279,22 @@ def plot_spacetime(res, path: Path, title: str) -> Path:
     ends = float(m.chain_s_m[-1])
     carry_s = s[strand == "carry"]
     carry_lo = float(carry_s.min()) if carry_s.size else 0.0
-    tt = np.linspace(t0, t_hi, 400)
+    carry_hi = float(carry_s.max()) if carry_s.size else 0.0
     labelled = set()
-    for dp in m.drives:
-        sd = float(m.chain_s_m[dp.node])
-        pieces = []
-        if "carry" in c:  # back along the carry strand to the tail
-            ss = sd - c["carry"] * (tt - t0)
-            pieces.append(("carry", "-", ss, (ss >= carry_lo) & (ss <= sd)))
-        if "return" in c:  # on along the return strand: to the take-up, then from it to the tail
-            ss = sd + c["return"] * (tt - t0)
-            pieces.append(("return", "--", ss, (ss >= sd) & (ss <= ends)))
-            ss2 = ss - ends
-            pieces.append(("return", "--", ss2, (ss2 >= 0) & (ss2 <= carry_lo)))
-        for name, ls, ss, ok in pieces:
-            label = f"front at {c[name]:.0f} m/s ({name})"
-            ax.plot(ss[ok], tt[ok], "k" + ls, lw=0.9, label=None if label in labelled else label)
-            labelled.add(label)
+    drives = [float(m.chain_s_m[dp.node]) for dp in m.drives]
+    for name, s_a, s_b, t_a, t_b in front_segments(drives, carry_lo, carry_hi, ends, c, t0, t_hi):
+        label = f"front at {c[name]:.0f} m/s ({name})"
+        ax.plot([s_a, s_b], [t_a, t_b], "k-" if name == "carry" else "k--", lw=0.9,
+                label=None if label in labelled else label)
+        labelled.add(label)
+    marks: dict[float, list[str]] = {}  # one label per position: a tail drive reads "tail, drive 1"
     for name, node in m.stations.items():
         if name in ("take-up", "tail") or name in res.drive_force_N:
-            ax.axvline(m.chain_s_m[node], color="0.5", lw=0.5)
-            ax.annotate(name, (m.chain_s_m[node], 0.99), xycoords=("data", "axes fraction"), rotation=90, fontsize=7,
-                        va="top", color="0.3")
+            marks.setdefault(round(float(m.chain_s_m[node]), 1), []).append(name)
+    for x, names in marks.items():
+        ax.axvline(x, color="0.5", lw=0.5)
+        ax.annotate(", ".join(names), (x, 0.99), xycoords=("data", "axes fraction"), rotation=90, fontsize=7,
+                    va="top", color="0.3")
     ax.set_xlim(float(s[0]), float(s[-1]))
     ax.set_ylim(float(t[0]), t_hi)
     ax.set_xlabel("Distance along the belt from the take-up, in travel direction (m)")
