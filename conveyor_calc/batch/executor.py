@@ -96,7 +96,16 @@ def died_error(code: int | None, what: str = "the process running it") -> str:
 def probe(job: dict[str, Any]) -> dict:
     """A task for checking an executor (and its tests): writes its process id to the file ``pidfile``
     (so a test can see that a stopped task's process is gone), sleeps ``sleep`` s, then exits the
-    process with ``exit``, raises ``raise``, or returns ``{"value": value, "pid": ...}``."""
+    process with ``exit``, raises ``raise``, or returns ``{"value": value, "pid": ...}``. With
+    ``design`` (a batch job), it runs that design as ``conveyor batch`` does and returns the
+    modules the task imported (``imported``: a warm fork server leaves none to import)."""
+    if "design" in job:
+        import sys
+
+        from .tasks import run_design
+        before = set(sys.modules)
+        row = run_design(job["design"])
+        return {"status": row["status"], "imported": sorted(set(sys.modules) - before), "pid": os.getpid()}
     if "pidfile" in job:
         with open(job["pidfile"], "w") as f:
             f.write(str(os.getpid()))
