@@ -37,6 +37,11 @@ def main() -> None:
         f.replace(target)
         print(target.relative_to(ROOT))
     tmp.rmdir()
+    # the numbers the README's text quotes beside the braking pictures
+    b = dynamic["braking"]
+    print(f"braking: drive pulleys stop at {b.drive_stop_time_s:.1f} s, whole belt at rest at "
+          f"{b.event_time_s:.1f} s, fastest backward run {-float(b.node_velocity_m_s.min()):.2f} m/s, "
+          f"largest backward travel {b.belt_rollback_m:.2f} m")
 
 
 if __name__ == "__main__":
