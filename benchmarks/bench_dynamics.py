@@ -278,7 +278,9 @@ def main(argv=None):
     all_el = np.arange(model_r.n_elements)
     ref = simulate(model_r, span, v0=V0, dt=dt0 / 4, output_interval=0.01, record_elements=all_el,
                    energy=False)
-    mine = simulate(model_r, span, v0=V0, energy=False)   # the timed run: envelopes only
+    # the timed run (envelopes only), best of 5: at about 20 ms one run is at the mercy of the
+    # scheduler; a baseline that takes under 2 s is likewise timed best of 3 (below)
+    mine = min((simulate(model_r, span, v0=V0, energy=False) for _ in range(5)), key=lambda r: r.wall_time)
     mine_rec = simulate(model_r, span, v0=V0, output_interval=0.01, record_elements=all_el,
                         energy=False)
     P_ref, m_ref = metrics(ref, tail)
@@ -288,7 +290,8 @@ def main(argv=None):
           "integrators.  Accuracy: peak tail tension and minimum belt tension from states every "
           f"10 ms against a reference run of this integrator with dt/4 = {dt0 / 4 * 1e3:.3f} ms "
           f"(tail peak {P_ref / 1e3:.2f} kN, minimum {m_ref / 1e3:.2f} kN).  "
-          "Speed-up = baseline wall time / this integrator's wall time for the same span.\n")
+          "Speed-up = baseline wall time / this integrator's wall time for the same span (runs "
+          "under 2 s: best of 3, this integrator best of 5).\n")
     print("| integrator | settings | wall [s] | CPU [s] | tail peak error | minimum error | speed-up |")
     print("|---|---|---|---|---|---|---|")
     print(f"| this (IMEX leapfrog, numba) | dt = {mine.dt * 1e3:.3f} ms | {mine.wall_time:.3f} | {mine.cpu_time:.3f} | "
@@ -299,6 +302,11 @@ def main(argv=None):
     for method, rtols in ladders:   # loosest tolerance that meets the 1 % criterion
         for rtol in rtols:
             wall, cpu, Pk, mn, sol = run_ivp(model_r, span, method, rtol, V0, t_eval, tail)
+            if wall < 2.0:  # short enough to time best of 3, as this integrator is
+                for _ in range(2):
+                    again = run_ivp(model_r, span, method, rtol, V0, t_eval, tail)
+                    if again[0] < wall:
+                        wall, cpu = again[0], again[1]
             e1, e2 = Pk / P_ref - 1, mn / m_ref - 1
             ok = abs(e1) < 0.01 and abs(e2) < 0.01
             label = f"solve_ivp {method}" + (" (sparse Jacobian)" if method == "BDF" else "")
