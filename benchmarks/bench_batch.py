@@ -5,7 +5,8 @@ Dask LocalCluster with 2 worker processes; designs per minute and the scaling ra
 
 Each design is a task as ``conveyor batch`` runs it (``batch.tasks.run_design``: read, static
 design by every method, results workbook and JSON written). The baseline is the same tasks one
-after the other in this process (no executor). Pools are warmed up first (fork server started,
+after the other in this process (no executor). Every run writes into a folder of its own
+(over existing results a run re-runs into them, which costs more). Pools are warmed up first (fork server started,
 LocalCluster started; those start-up times are printed, not counted). The load average of the
 machine is printed with the numbers: on a shared machine the scaling ratio says little.
 """
@@ -35,10 +36,18 @@ def make_jobs(n: int, work: Path) -> list[dict]:
         src = ROOT / "samples" / SAMPLES[i % len(SAMPLES)]
         p = work / f"d{i:02d}_{src.name}"
         shutil.copy(src, p)
-        jobs.append({"path": str(p), "out": str(work / "out" / f"{p.stem}.xlsx"),
-                     "json": str(work / "out" / f"{p.stem}.json"), "no_dynamics": True})
-    (work / "out").mkdir(exist_ok=True)
+        jobs.append({"path": str(p), "no_dynamics": True})
     return jobs
+
+
+def writing_to(jobs: list[dict], folder: Path) -> list[dict]:
+    """The jobs with their results workbook and JSON in ``folder``, a new one per run: over
+    an existing results workbook a run re-runs into it (reads it, replaces the result sheets),
+    which costs more than writing a fresh one, so runs that shared a folder were not alike
+    (the baseline wrote fresh files and the pools, after it, re-ran into them)."""
+    folder.mkdir()
+    return [dict(j, out=str(folder / f"{Path(j['path']).stem}.xlsx"),
+                 json=str(folder / f"{Path(j['path']).stem}.json")) for j in jobs]
 
 
 def timed(run, jobs) -> tuple[float, int]:
@@ -57,16 +66,17 @@ def main(argv: list[str] | None = None) -> list[tuple[str, float, str]]:
     n = args.designs
     rows: list[tuple[str, float, str]] = []
     with tempfile.TemporaryDirectory() as tmp:
-        jobs = make_jobs(n, Path(tmp))
-        run_design(jobs[0])  # imports and first-use costs out of the serial baseline
-        t_serial, ok_s = timed(lambda js: [run_design(j) for j in js], jobs)
+        work = Path(tmp)
+        jobs = make_jobs(n, work)
+        run_design(writing_to(jobs[:1], work / "warm")[0])  # imports and first-use costs out of the baseline
+        t_serial, ok_s = timed(lambda js: [run_design(j) for j in js], writing_to(jobs, work / "serial"))
         results = {}
         for w in (1, 2):
             ex = LocalExecutor(w)
             t0 = time.perf_counter()
-            ex.run(run_design, jobs[:1])  # fork server up and warm
+            ex.run(run_design, writing_to(jobs[:1], work / f"warm{w}"))  # fork server up and warm
             warm = time.perf_counter() - t0
-            dt, ok = timed(lambda js: ex.run(run_design, js), jobs)
+            dt, ok = timed(lambda js: ex.run(run_design, js), writing_to(jobs, work / f"pool{w}"))
             results[w] = dt
             rows.append((f"local pool, {w} worker(s)", dt, f"{60 * n / dt:.1f} designs/min, {ok}/{n} done "
                          f"(start-up {warm:.1f} s not counted)"))
@@ -74,10 +84,10 @@ def main(argv: list[str] | None = None) -> list[tuple[str, float, str]]:
             from conveyor_calc.batch.executor import DaskExecutor
             t0 = time.perf_counter()
             ex = DaskExecutor("local", 2)
-            ex.run(run_design, jobs[:2])
+            ex.run(run_design, writing_to(jobs[:2], work / "warm_dask"))
             start = time.perf_counter() - t0
             try:
-                dt, ok = timed(lambda js: ex.run(run_design, js), jobs)
+                dt, ok = timed(lambda js: ex.run(run_design, js), writing_to(jobs, work / "dask"))
             finally:
                 ex.close()
             rows.append(("Dask LocalCluster, 2 worker processes", dt,
