@@ -109,6 +109,9 @@ async def shoot(out: Path, dynamics: bool) -> list[Path]:
             await wait_until(pilot, lambda: screen.dynamic_results is not None, timeout_s=600)
             await pilot.pause(1.0)
             snap("dynamic_run")
+            await pilot.press("6")  # the space-time map of the same run
+            await pilot.pause(0.5)
+            snap("dynamics_map")
             await pilot.press("escape")
             await pilot.pause(0.5)
             snap("verdict_with_dynamics")

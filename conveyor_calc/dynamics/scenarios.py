@@ -166,6 +166,27 @@ class ScenarioResult:
         return float(self.element_T_min_N.min())
 
     @property
+    def plot_end_s(self) -> float:
+        """End of the time axis that fits the event [s]: the moment the belt is at rest (a
+        stop) or at speed (a start) plus 30 % or 5 s, whichever is more, within the run; the
+        whole run when neither happens (a hold, a stop that never ends). Every front end's
+        plots use it, so a 60 s run whose belt stops at 14 s is not three quarters flat line.
+
+        >>> from types import SimpleNamespace as R
+        >>> ScenarioResult.plot_end_s.fget(R(time_s=[0.0, 60.0], events={"trip": 0.0, "at rest": 14.4}))
+        19.4
+        >>> ScenarioResult.plot_end_s.fget(R(time_s=[0.0, 90.0], events={"at speed": 56.0}))
+        72.8
+        >>> ScenarioResult.plot_end_s.fget(R(time_s=[0.0, 60.0], events={"trip": 0.0}))
+        60.0
+        """
+        t_end = float(self.time_s[-1])
+        ends = [v for k, v in (self.events or {}).items() if k in ("at rest", "at speed")]
+        if ends:
+            return round(min(t_end, max(1.3 * max(ends), max(ends) + 5.0)), 9)
+        return t_end
+
+    @property
     def takeup_travel_range_m(self) -> float:
         return float(self.takeup_travel_m.max() - self.takeup_travel_m.min())
 

@@ -63,12 +63,8 @@ def _limits(res) -> dict[str, float]:
 
 
 def _time_window(res) -> float:
-    """End of the time axis [s]: the event plus a margin (the whole run when it never ends)."""
-    t_end = float(res.time_s[-1])
-    ends = [v for k, v in res.events.items() if k in ("at rest", "at speed")]
-    if ends:
-        return min(t_end, max(1.3 * max(ends), max(ends) + 5.0))
-    return t_end
+    """End of the time axis [s]: the event plus a margin (``ScenarioResult.plot_end_s``)."""
+    return res.plot_end_s
 
 
 def event_groups(events: dict[str, float], t_max: float) -> list[tuple[float, list[str]]]:

@@ -213,6 +213,40 @@ async def test_switch_stations(case, braking_result):
 
 
 @sync
+async def test_the_plots_fit_the_event_and_w_shows_the_whole_run(case):
+    """A 40 s braking run whose belt is at rest after about 15 s: the time plots and the map
+    end where the command line's plots end (ScenarioResult.plot_end_s: at rest + 30 % or 5 s),
+    w shows the whole run and w again the event; the notes say which."""
+    from conveyor_calc.dynamics.scenarios import simulate_scenario
+    d, s = case
+    res = simulate_scenario(d, s, dataclasses.replace(d.scenarios[0], duration_s=40.0))
+    at_rest = res.events["at rest"]
+    assert at_rest < 25.0  # else this case tests nothing
+    end = res.plot_end_s
+    assert end == pytest.approx(max(1.3 * at_rest, at_rest + 5.0))
+    app = DynApp(d, s, {"braking": res})
+    async with app.run_test(size=(120, 40)) as pilot:
+        screen = app.screen
+        await pilot.pause()
+        plot = screen.query_one("#dyn-plot-tension", DynPlot)
+        # the map holds the output times up to the window's end; the plots, decimated to the
+        # screen's columns, end within a column of it
+        map_to = float(screen.query_one(DynTensionMap)._time_s[-1])
+        assert end - 0.5 <= map_to <= end
+        shown_to = max(float(ds.x.max()) for ds in plot._datasets)
+        assert end - 1.0 <= shown_to <= end
+        assert "(w: whole run)" in str(screen.query_one("#dyn-note-speed").render())
+        await pilot.press("w")
+        await pilot.pause()
+        assert max(float(ds.x.max()) for ds in plot._datasets) > 39.0
+        assert screen.query_one(DynTensionMap)._tension_kN.shape == res.element_tension_N.shape
+        assert "whole run" in str(screen.query_one("#dyn-note-speed").render())
+        await pilot.press("w")
+        await pilot.pause()
+        assert max(float(ds.x.max()) for ds in plot._datasets) == pytest.approx(shown_to)
+
+
+@sync
 async def test_earlier_results_are_shown_at_once_and_escape_leaves(case, braking_result):
     d, s = case
     app = DynApp(d, s, {"braking": braking_result})

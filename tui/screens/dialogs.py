@@ -165,7 +165,7 @@ HELP_KEYS = (
             ("s", "the station list"),
             ("1 … 7", "tabs Tension … Checks"),
             ("f", "Drive: force or slip"),
-            ("Escape", "back to the design"),
+            ("w", "plots: the event, whole run"),
         )),
     ),
 )

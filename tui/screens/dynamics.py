@@ -85,6 +85,7 @@ class DynamicsScreen(Screen):
         Binding("a", "select_all", "All"),
         Binding("s", "focus_stations", "Stations"),
         Binding("f", "drive_view", "Force/slip", show=False),
+        Binding("w", "whole_run", "Whole run", show=False),
         *[Binding(str(k + 1), f"tab('{tab}')", label, show=False) for k, (tab, label) in enumerate(TABS)],
     ]
 
@@ -116,6 +117,8 @@ class DynamicsScreen(Screen):
         self._plan_scenarios: list = []
         # the static solution the scenarios start from (see static_for_dynamics), made once
         self._dyn_static = None
+        # the time plots and the map fit the event (ScenarioResult.plot_end_s); w: the whole run
+        self.whole_run = False
 
     # -- layout -----------------------------------------------------------------------------
     def compose(self) -> ComposeResult:
@@ -262,30 +265,47 @@ class DynamicsScreen(Screen):
             text += f" · {res.name}: {res.kind}, {res.load_case} belt, drag {res.method}, {res.mesh.n_elements} elements"
         self.query_one("#dyn-title", Static).update(text)
 
+    def _shown_steps(self, res) -> int:
+        """How many output times the time plots and the map show: up to the end of the event
+        plus its margin (as the command line's plots), or all of them after ``w``."""
+        if self.whole_run:
+            return len(res.time_s)
+        return max(2, int(np.searchsorted(res.time_s, res.plot_end_s, side="right")))
+
+    def _window_text(self, res) -> str:
+        t_hi = float(res.time_s[self._shown_steps(res) - 1])
+        t_end = float(res.time_s[-1])
+        if t_hi >= t_end - 1e-9:
+            return f"plots: whole run, {t_end:.0f} s" + (" (w: the event)" if self.whole_run else "")
+        return f"plots to {t_hi:.1f} s of {t_end:.0f} s (w: whole run)"
+
     def _draw_station_plots(self, res) -> None:
-        t = res.time_s
+        k = self._shown_steps(res)
+        t = res.time_s[:k]
         chosen = self.selected_stations()
         idx = {n: i for i, n in enumerate(self._station_names)}
-        tension = [Series(n, t, res.station_tension_N[n] / 1e3, idx[n]) for n in chosen if n in res.station_tension_N]
-        speed = [Series(n, t, res.station_velocity_m_s[n], idx[n]) for n in chosen if n in res.station_velocity_m_s]
+        tension = [Series(n, t, res.station_tension_N[n][:k] / 1e3, idx[n]) for n in chosen if n in res.station_tension_N]
+        speed = [Series(n, t, res.station_velocity_m_s[n][:k], idx[n]) for n in chosen if n in res.station_velocity_m_s]
         self.query_one("#dyn-plot-tension", DynPlot).show(tension, "time (s)", "tension kN")
         self.query_one("#dyn-plot-speed", DynPlot).show(speed, "time (s)", "velocity m/s")
+        # the notes are of the whole run, whatever the plots show
         peak_st = max(res.station_tension_N, key=lambda n: float(np.max(res.station_tension_N[n])))
         peak = res.station_tension_N[peak_st]
         i = int(np.argmax(peak))
         self.query_one("#dyn-note-tension", Static).update(
             f"{res.name}: peak {res.max_tension_N / 1e3:,.0f} kN on the belt; at stations "
-            f"{peak[i] / 1e3:,.0f} kN at {peak_st} (t {t[i]:.1f} s); least {res.min_tension_N / 1e3:,.1f} kN"
+            f"{peak[i] / 1e3:,.0f} kN at {peak_st} (t {res.time_s[i]:.1f} s); least {res.min_tension_N / 1e3:,.1f} kN"
             + ("" if chosen else "  (no stations chosen: press s)"))
         ev = res.event_time_s
         what = {"start": "start", "restart": "restart"}.get(res.kind, "stop")
-        ev_text = f"{what} time {ev:.1f} s" if ev is not None else f"no {what} within {t[-1]:.0f} s"
+        ev_text = f"{what} time {ev:.1f} s" if ev is not None else f"no {what} within {res.time_s[-1]:.0f} s"
         self.query_one("#dyn-note-speed", Static).update(
-            f"{res.name}: {ev_text}; design speed {self.design.belt.speed_m_s:g} m/s")
+            f"{res.name}: {ev_text}; design speed {self.design.belt.speed_m_s:g} m/s; {self._window_text(res)}")
 
     def _draw_takeup(self, res) -> None:
-        t = res.time_s
-        self.query_one("#dyn-plot-takeup", DynPlot).show([Series("travel", t, res.takeup_travel_m, 0)],
+        k = self._shown_steps(res)
+        t = res.time_s[:k]
+        self.query_one("#dyn-plot-takeup", DynPlot).show([Series("travel", t, res.takeup_travel_m[:k], 0)],
                                                           "time (s)", "travel m")
         allowed = getattr(self.design.takeup, "travel_m", None)
         allow = f" (allowed {allowed:g} m)" if allowed is not None else ""
@@ -297,11 +317,12 @@ class DynamicsScreen(Screen):
             f"{tt.min():,.0f} to {tt.max():,.0f} kN ({self.design.takeup.type})")
 
     def _draw_drives(self, res) -> None:
+        shown = self._shown_steps(res)
         t = res.time_s
         names = list(res.drive_force_N)
         idx = {n: (self._station_names.index(n) if n in self._station_names else k) for k, n in enumerate(names)}
-        force = [Series(n, t, res.drive_force_N[n] / 1e3, idx[n]) for n in names]
-        slip = [Series(n, t, np.minimum(res.slip_margin[n], SLIP_PLOT_CLIP), idx[n]) for n in names]
+        force = [Series(n, t[:shown], res.drive_force_N[n][:shown] / 1e3, idx[n]) for n in names]
+        slip = [Series(n, t[:shown], np.minimum(res.slip_margin[n][:shown], SLIP_PLOT_CLIP), idx[n]) for n in names]
         self.query_one("#dyn-plot-force", DynPlot).show(force, "", "force kN")
         self.query_one("#dyn-plot-slip", DynPlot).show(slip, "time (s)", f"slip (≤{SLIP_PLOT_CLIP:g})", hlines=[(1.0, "slip")],
                                                         ylimits=(0.0, None))
@@ -342,10 +363,11 @@ class DynamicsScreen(Screen):
         env = res.envelope_frame()
         m = res.mesh
         stations = {n: float(m.chain_s_m[node]) for n, node in m.stations.items()}
-        self.query_one(DynTensionMap).set_data(res.time_s, env["distance_m"].to_numpy(), res.element_tension_N / 1e3,
-                                               stations)
+        k = self._shown_steps(res)
+        self.query_one(DynTensionMap).set_data(res.time_s[:k], env["distance_m"].to_numpy(),
+                                               res.element_tension_N[:k] / 1e3, stations)
         self.query_one("#dyn-note-map", Static).update(
-            f"{res.name}: tension (kN), time down, position along the belt across")
+            f"{res.name}: tension (kN), time down, position along the belt across; {self._window_text(res)}")
 
     # -- running ----------------------------------------------------------------------------------
     @property
@@ -500,6 +522,16 @@ class DynamicsScreen(Screen):
 
     def action_tab(self, tab: str) -> None:
         self.query_one(TabbedContent).active = tab
+
+    def action_whole_run(self) -> None:
+        """The time plots and the map: the event (default) or the whole run (w)."""
+        self.whole_run = not self.whole_run
+        res = self.results.get(self.shown) if self.shown else None
+        if res is not None:
+            self._draw_station_plots(res)
+            self._draw_takeup(res)
+            self._draw_drives(res)
+            self._draw_map(res)
 
     def action_drive_view(self) -> None:
         """On a short screen the Drive tab shows one plot at a time: force or slip (f)."""
