@@ -120,6 +120,44 @@ def from_the_tail(env: pd.DataFrame) -> pd.DataFrame:
     return env.iloc[order].reset_index(drop=True)
 
 
+def scenario_facts(s: dict[str, Any], duration_s: float | None = None) -> list[tuple[str, Any, str, str]]:
+    """The Dyn sheet's summary rows beyond the envelope's, from one scenario's entry of the
+    JSON summary (``dynamics.scenarios.summarise``; the same numbers as the JSON): the event's
+    time, slip, roll-back, take-up end stop, wave speeds, damping frequency, the material and
+    each drive's peak force, power and least slip margin. A time the event never reached
+    reads "not reached"."""
+    def when(v):
+        return v if v is not None else "not reached"
+
+    rows: list[tuple[str, Any, str, str]] = [
+        ("Kind, load, drag law", f"{s.get('kind', '')}, {s.get('load', '')} belt, {s.get('method', '')}", "", "@")]
+    starting = s.get("kind") in ("start", "restart")
+    if starting:
+        rows.append(("Start time (whole belt above 99 % of the speed)", when(s.get("event_time_s")), "s", "0.00"))
+    elif s.get("kind") != "hold":
+        rows += [("Stop time, whole belt at rest (below 1 % of the speed)", when(s.get("event_time_s")), "s", "0.00"),
+                 ("Stop time of the drive pulleys", when(s.get("drive_stop_time_s")), "s", "0.00"),
+                 ("Roll-back of the drive pulley after the stop", s.get("rollback_m"), "m", "0.000"),
+                 ("Backward travel of the belt, largest (elastic recoil too)", s.get("belt_rollback_m"), "m", "0.000")]
+    rows += [("Belt slip on the drive pulleys, largest", s.get("drive_slip_m"), "m", "0.000"),
+             ("Take-up on an end stop", s.get("takeup_end_stop_s"), "s", "0.00"),
+             ("Wave speed, carry strand (load and state of the scenario)", s.get("wave_speed_m_s"), "m/s", "#,##0"),
+             ("Wave speed, return strand", s.get("wave_speed_return_m_s"), "m/s", "#,##0"),
+             ("Damping: the loss factor holds at", s.get("damping_frequency_Hz"), "Hz", "0.000")]
+    mat = s.get("material") or {}
+    if mat:
+        rows += [("Material on the belt, start / end", f"{mat.get('on_belt_start_t', 0):,.1f} / "
+                  f"{mat.get('on_belt_end_t', 0):,.1f}", "t", "@"),
+                 ("Material fed / discharged / spilled", f"{mat.get('fed_t', 0):,.1f} / {mat.get('discharged_t', 0):,.1f}"
+                  f" / {mat.get('spilled_t', 0):,.1f}", "t", "@")]
+    for name, d in (s.get("drives") or {}).items():
+        rows += [(f"{name}: peak force / torque (motor shaft)", f"{d['peak_force_kN']:,.1f} kN / "
+                  f"{d['peak_torque_kNm']:,.2f} kN m", "", "@"),
+                 (f"{name}: peak power", d["peak_power_kW"], "kW", "#,##0"),
+                 (f"{name}: least slip margin", d.get("least_slip_margin"), "", "0.00")]
+    return rows
+
+
 def _widths(labels: list[str], checks) -> dict[str, float]:
     """Column widths of the summary and checks: the check's name and rule on one line where
     they reasonably can be, the place wrapped."""
@@ -134,7 +172,7 @@ def _widths(labels: list[str], checks) -> dict[str, float]:
 
 
 def write_dynamic_sheet(ws, name: str, frame_time_series: pd.DataFrame, frame_envelope: pd.DataFrame,
-                        checks=()) -> None:
+                        checks=(), facts: list[tuple[str, Any, str, str]] = ()) -> None:
     """Fill ``ws`` with one dynamic scenario: summary, checks, charts, time series, envelope.
 
     ``frame_time_series``: column ``time_s`` then columns ``<quantity>@<station>``
@@ -143,7 +181,8 @@ def write_dynamic_sheet(ws, name: str, frame_time_series: pd.DataFrame, frame_en
     ``max_tension_kN``, ``min_tension_kN``, ``static_tension_kN``. Charts: tension and
     velocity against time at each station, the take-up and the drives against time, the
     envelope along the belt (and one chart for any other quantity). ``checks``: the
-    scenario's checks (with the place each governs at).
+    scenario's checks (with the place each governs at). ``facts``: more summary rows (label,
+    value, unit, number format), e.g. :func:`scenario_facts`.
     """
     ts = frame_time_series.reset_index(drop=True)
     env = from_the_tail(frame_envelope.reset_index(drop=True))
@@ -159,19 +198,23 @@ def write_dynamic_sheet(ws, name: str, frame_time_series: pd.DataFrame, frame_en
 
     # the summary: label, value, unit
     t = ts["time_s"].astype(float)
+    facts = list(facts)
     summary: list[tuple[str, Any, str, str]] = [
         ("Simulated time", float(t.max() - t.min()) if len(t) else 0.0, "s", "0.0")]
+    summary += [f for f in facts if f[0] == "Kind, load, drag law"]  # what ran, before what it gave
     if len(env):
         tmax_i = env["max_tension_kN"].astype(float).idxmax()
         tmin_i = env["min_tension_kN"].astype(float).idxmin()
-        summary += [(f"Largest tension, at {where_text(env, tmax_i, True)}", float(env.loc[tmax_i, "max_tension_kN"]),
-                     "kN", "#,##0.0"),
-                    (f"Least tension, at {where_text(env, tmin_i, True)}", float(env.loc[tmin_i, "min_tension_kN"]),
-                     "kN", "#,##0.0")]
+        for label, i, col, t_col in (("Largest", tmax_i, "max_tension_kN", "max_time_s"),
+                                     ("Least", tmin_i, "min_tension_kN", "min_time_s")):
+            summary.append((f"{label} tension, at {where_text(env, i, True)}", float(env.loc[i, col]), "kN", "#,##0.0"))
+            if t_col in env.columns:
+                summary.append((f"{label} tension, when", float(env.loc[i, t_col]), "s", "0.00"))
     for c in ts.columns:
         if _quantity(c)[0] == "takeup_travel_m":
             summary += [("Take-up travel, largest", float(ts[c].max()), "m", "0.000"),
                         ("Take-up travel, least", float(ts[c].min()), "m", "0.000")]
+    summary += [f for f in facts if f[0] != "Kind, load, drag law"]
     # the widths first: the heights of the wrapped rows and the places of the charts follow from them
     env_col = len(ts.columns) + 2
     env_cols = [c for c in ("station", "strand", "chainage_m", "distance_m", "max_tension_kN", "min_tension_kN",

@@ -722,14 +722,26 @@ def dynamic_sheet_names(dynamic_results: Any) -> list[str]:
     return out
 
 
+def _scenario_facts(dynamic: Any) -> dict[str, list]:
+    """The Dyn sheets' extra summary rows, from the same summary as the JSON's ``dynamic``
+    part; frames given without their scenario results (tests, other callers) have none."""
+    if not hasattr(dynamic, "items"):
+        return {}
+    from ..dynamics.scenarios import ScenarioResult, summarise
+    from .dynamic_sheets import scenario_facts
+    results = {k: v for k, v in dynamic.items() if isinstance(v, ScenarioResult)}
+    return {k: scenario_facts(s) for k, s in summarise(results).items()} if results else {}
+
+
 @register_sheet_writer("dynamic", lambda ctx: dynamic_sheet_names(ctx.dynamic))
 def write_dynamic_sheets(wb: Workbook, ctx: ResultContext) -> list[str]:
     names: list[str] = []
     sheets = dynamic_sheet_names(ctx.dynamic)
     checks = verdict_of(ctx).checks if ctx.frames else ()
+    facts = _scenario_facts(ctx.dynamic)
     for (name, ts, env), sheet in zip(ctx.frames, sheets):
         ws = wb.create_sheet(sheet)
         _band(ws, f"Dynamic scenario {name}", ctx.design)
-        write_dynamic_sheet(ws, name, ts, env, [c for c in checks if c.scenario == name])
+        write_dynamic_sheet(ws, name, ts, env, [c for c in checks if c.scenario == name], facts.get(name, ()))
         names.append(sheet)
     return names
