@@ -62,11 +62,6 @@ def _limits(res) -> dict[str, float]:
     return out
 
 
-def _time_window(res) -> float:
-    """End of the time axis [s]: the event plus a margin (``ScenarioResult.plot_end_s``)."""
-    return res.plot_end_s
-
-
 def event_groups(events: dict[str, float], t_max: float) -> list[tuple[float, list[str]]]:
     """Events within 1 % of the time axis of each other share one marker and one label (a
     trip and brakes that set without delay printed over each other).
@@ -107,7 +102,7 @@ def plot_scenario(res, folder: Path, tag: str) -> list[Path]:
     stations = _main_stations(res)
     least = least_tension_station(res)
     t = res.time_s
-    t_max = _time_window(res)
+    t_max = res.plot_end_s
     fig, (ax_t, ax_v) = plt.subplots(2, 1, figsize=(10, 7.5), sharex=True)
     for k, st in enumerate(stations):
         label = f"{st} (least tension)" if st == least else st
@@ -269,7 +264,7 @@ def plot_spacetime(res, path: Path, title: str) -> Path:
                    extent=(float(s[0]), float(s[-1]), float(t[0]), float(t[-1])), interpolation="nearest")
     fig.colorbar(im, ax=ax, label="Tension change from t = 0 (kN)")
     t0 = min(res.events.values()) if res.events else 0.0
-    t_hi = _time_window(res)
+    t_hi = res.plot_end_s
     strand = np.array(m.node_strand[1:])
     c = res.wave_speed_m_s
     ends = float(m.chain_s_m[-1])

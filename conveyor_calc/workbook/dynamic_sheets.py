@@ -120,6 +120,10 @@ def from_the_tail(env: pd.DataFrame) -> pd.DataFrame:
     return env.iloc[order].reset_index(drop=True)
 
 
+#: the fact that says what ran; it goes first in the summary, before what the run gave
+KIND_LABEL = "Kind, load, drag law"
+
+
 def scenario_facts(s: dict[str, Any], duration_s: float | None = None) -> list[tuple[str, Any, str, str]]:
     """The Dyn sheet's summary rows beyond the envelope's, from one scenario's entry of the
     JSON summary (``dynamics.scenarios.summarise``; the same numbers as the JSON): the event's
@@ -130,7 +134,7 @@ def scenario_facts(s: dict[str, Any], duration_s: float | None = None) -> list[t
         return v if v is not None else "not reached"
 
     rows: list[tuple[str, Any, str, str]] = [
-        ("Kind, load, drag law", f"{s.get('kind', '')}, {s.get('load', '')} belt, {s.get('method', '')}", "", "@")]
+        (KIND_LABEL, f"{s.get('kind', '')}, {s.get('load', '')} belt, {s.get('method', '')}", "", "@")]
     starting = s.get("kind") in ("start", "restart")
     if starting:
         rows.append(("Start time (whole belt above 99 % of the speed)", when(s.get("event_time_s")), "s", "0.00"))
@@ -201,7 +205,7 @@ def write_dynamic_sheet(ws, name: str, frame_time_series: pd.DataFrame, frame_en
     facts = list(facts)
     summary: list[tuple[str, Any, str, str]] = [
         ("Simulated time", float(t.max() - t.min()) if len(t) else 0.0, "s", "0.0")]
-    summary += [f for f in facts if f[0] == "Kind, load, drag law"]  # what ran, before what it gave
+    summary += [f for f in facts if f[0] == KIND_LABEL]
     if len(env):
         tmax_i = env["max_tension_kN"].astype(float).idxmax()
         tmin_i = env["min_tension_kN"].astype(float).idxmin()
@@ -214,7 +218,7 @@ def write_dynamic_sheet(ws, name: str, frame_time_series: pd.DataFrame, frame_en
         if _quantity(c)[0] == "takeup_travel_m":
             summary += [("Take-up travel, largest", float(ts[c].max()), "m", "0.000"),
                         ("Take-up travel, least", float(ts[c].min()), "m", "0.000")]
-    summary += [f for f in facts if f[0] != "Kind, load, drag law"]
+    summary += [f for f in facts if f[0] != KIND_LABEL]
     # the widths first: the heights of the wrapped rows and the places of the charts follow from them
     env_col = len(ts.columns) + 2
     env_cols = [c for c in ("station", "strand", "chainage_m", "distance_m", "max_tension_kN", "min_tension_kN",
@@ -239,7 +243,9 @@ def write_dynamic_sheet(ws, name: str, frame_time_series: pd.DataFrame, frame_en
     row += 2
     if checks:
         style.block_title(ws, row, "Checks of this scenario", 5, ("Where", "Value", "Rule", "Result"))
-        keep.append((row, row + min(3, len(checks))))
+        # the whole table on one page with its head where it fits on one (else its title, head
+        # and first rows): split after the long summary, its second part had no head
+        keep += [(row, row + len(checks)), (row, row + min(3, len(checks)))]
         for ch in checks:
             row += 1
             vals = (ch.name, ch.location or None, clean(ch.value, "#,##0.00"), f"{ch.rule} {ch.unit}".strip(),
