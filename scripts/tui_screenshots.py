@@ -92,6 +92,7 @@ async def shoot(out: Path, dynamics: bool) -> list[Path]:
         runs = screen.runs
         await pilot.press("ctrl+a", "ctrl+k", *list("11500"))
         await wait_until(pilot, lambda: screen.runs > runs and not screen.computing)
+        await pilot.pause(0.5)  # the verdict bar's new height is laid out after the result lands
         snap("editor")
         groups.highlighted = 4
         await wait_until(pilot, lambda: screen.query_one("#editor")._shown == 4)

@@ -52,6 +52,21 @@ async def test_open_sample_from_the_start_screen_and_see_the_verdict():
 
 
 @sync
+async def test_a_failing_static_check_does_not_hide_the_scenarios_still_to_run(bc101_toml):
+    """BC101 at 11,500 t/h fails its belt safety factor before any scenario has run: the bar
+    said "the design has no dynamic scenarios", though BC101 has two waiting for ctrl+r."""
+    async with open_design(bc101_toml, (120, 40)) as (app, pilot, screen):
+        await show_group(pilot, screen, "Material", enter=True)
+        runs = screen.runs
+        await type_into(pilot, screen, "f-material--capacity_t_h", "11500")
+        await wait_until(pilot, lambda: screen.runs > runs and not screen.computing)
+        bar = text_of(screen.query_one("#verdict"))
+        assert "FAILS" in bar
+        assert "no dynamic scenarios" not in bar
+        assert "2 dynamic scenarios not run (ctrl+r)" in bar
+
+
+@sync
 async def test_bad_value_message_then_fix_updates_results_and_what_changed(bc101_toml):
     async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
         first = screen.result

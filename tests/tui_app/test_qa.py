@@ -312,6 +312,25 @@ def _help_lists_key(key: str, text: str) -> bool:
 
 
 @sync
+async def test_at_80x24_the_tabs_show_their_keys_and_each_key_opens_its_tab(bc101_toml):
+    """The first screen a new user sees names the keys of the tabs (the footer has no room for
+    F3-F7): each tab's title starts with its key, and the key opens that tab."""
+    from tui.screens.main import MainScreen
+
+    tab_keys = {b.key: b.action.split("'")[1] for b in MainScreen.BINDINGS if b.action.startswith("tab(")}
+    assert len(tab_keys) == 5
+    async with open_design(bc101_toml, SIZE) as (app, pilot, screen):
+        tab_line = next(line for line in screen_text(app).splitlines() if "Results" in line and "Plot" in line)
+        for key, tab in tab_keys.items():
+            title = str(screen.query_one("#tabs").get_tab(tab).label)
+            assert title.startswith(key.upper() + " "), title
+            assert title in tab_line  # in sight at 80 columns
+            await pilot.press(key)
+            await pilot.pause()
+            assert screen.query_one("#tabs").active == tab
+
+
+@sync
 async def test_at_80x24_the_help_shows_every_key_on_its_first_page(bc101_toml):
     """The help was a Markdown table with a rule between rows: at 80x24 it showed six keys a
     page (and wrapped 'ctrl+z,' from 'ctrl+y'). Every key of the app, the main screen, the

@@ -63,6 +63,12 @@ def changed_line(items: list[str], width: int, keep: int = 1) -> str:
     return "changed: " + "; ".join(shown) + (f"; +{rest} more (F4)" if rest else "")
 
 
+def tab_label(key: str, name: str) -> str:
+    """A tab's title with its key in front, dimmed ("F4 Results"): at 80 columns the footer has
+    no room for F3-F7, and a new user had no way to learn them but the help."""
+    return f"[dim]{key}[/dim] {name}"
+
+
 class MainScreen(Screen):
     BINDINGS = [
         Binding("ctrl+s", "save", "Save"),
@@ -105,23 +111,23 @@ class MainScreen(Screen):
         self._design_focus: Any = None  # the editor's widget that had the focus last
 
     # -- layout -------------------------------------------------------------------------------------
-    def compose(self) -> ComposeResult:
+    def compose(self) -> ComposeResult:  # the tabs carry their keys: the footer has no room for F3-F7
         yield Header()
         yield VerdictBar("… computing", id="verdict")
         with TabbedContent(initial="design", id="tabs"):
-            with TabPane("Design", id="design"):
+            with TabPane(tab_label("F3", "Design"), id="design"):
                 yield Editor(self.doc, id="editor")
-            with TabPane("Results", id="results"):
+            with TabPane(tab_label("F4", "Results"), id="results"):
                 with VerticalScroll(id="results-scroll"):
                     yield Static("", id="summary")
                     yield Static("", id="failing")
                     yield Static("", id="methods")
                     yield Static("", id="warnings")
-            with TabPane("Checks", id="checks"):
+            with TabPane(tab_label("F5", "Checks"), id="checks"):
                 yield ChecksTable(id="checks-table")
-            with TabPane("Tensions", id="tensions"):
+            with TabPane(tab_label("F6", "Tensions"), id="tensions"):
                 yield TensionsTable(id="tensions-table")
-            with TabPane("Plot", id="plot"):
+            with TabPane(tab_label("F7", "Plot"), id="plot"):
                 yield TensionPlot(id="tension-plot")
         yield Static("", id="status")
         yield Footer()

@@ -63,7 +63,10 @@ class VerdictBar(Static):
                      "; dynamics not run: ctrl+r")
             self.update(Text(failing_summary(head, (), width, self.LINES, tails, prefix=prefix), style="bold"))
             return
-        if not dynamic_count:
+        if not dynamic_count and v.not_run:  # a failing static check: the scenarios still wait
+            n = len(v.not_run)
+            tails = (f" · {n} dynamic scenario{'s' if n != 1 else ''} not run (ctrl+r)", " · dynamics not run", "")
+        elif not dynamic_count:
             tails = (" · the design has no dynamic scenarios", "")
         elif stale_dynamic:  # said shorter before it goes: results of another design are not to be missed
             tails = (f" · dynamic: {scenarios} (before the last edit: run again, ctrl+r)",
